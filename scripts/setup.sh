@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Creates the virtual environment with the pinned dependency tree, installs the
+# project in it, and registers a Jupyter kernel inside the venv (the notebook
+# tests run on it). Idempotent.
+set -euo pipefail
+VENV=${1:-.venv}
+PYTHON=${PYTHON:-python3.11}
+command -v "$PYTHON" >/dev/null || PYTHON=python3
+if [ ! -x "$VENV/bin/python" ]; then
+  "$PYTHON" -m venv "$VENV"
+fi
+"$VENV/bin/python" -m pip install -q --upgrade pip
+"$VENV/bin/python" -m pip install -q -r requirements.lock
+"$VENV/bin/python" -m pip install -q --no-deps -e .
+"$VENV/bin/python" -m ipykernel install --prefix "$VENV" --name python3 >/dev/null
