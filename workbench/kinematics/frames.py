@@ -1,0 +1,292 @@
+"""Named frames of the controller's kinematic model, and temporary frames.
+
+A `FrameTree` wraps a `mink.Configuration` built on a *kinematic* MuJoCo model
+(the controller's copy, never the simulated plant). Its frames are
+
+- the model's bodies and sites, by name (robot links such as ``panda_link0``,
+  the flange site ``panda_flange``, taught-frame sites such as ``grip_point``
+  or ``component_1``). A site and a body may share a name (a taught frame
+  ``component_1`` beside a body ``component_1``): the name then means the
+  site, and the body is reached as ``body:component_1``;
+- temporary frames added at run time (`add_frame`, `copy_frame`), each fixed
+  relative to a parent frame and moving with it, removed with `remove_frame`.
+
+Only the arm joints named at construction are controlled coordinates:
+`jacobian` has one column per arm joint, in the order given; other joints
+(gripper fingers) keep whatever position `update` last set and have no column.
+
+Velocity convention: a frame's Jacobian maps arm joint velocities to the
+frame's spatial velocity ``[v; omega]`` (6 x n): ``v`` is the velocity of the
+frame's origin and ``omega`` its angular velocity, both in world axes
+(MuJoCo's ``mj_jac``, pinocchio's ``LOCAL_WORLD_ALIGNED``).
+
+MuJoCo was measured faster here than a pinocchio model of the same MJCF once
+the Python overhead is counted (both a few microseconds), and it keeps every
+site, world-fixed ones included, so the tree uses MuJoCo through mink.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+
+import mink
+import mujoco
+import numpy as np
+import pinocchio as pin
+
+from workbench.errors import WorkbenchError
+
+_BODY_PREFIX = "body:"
+
+
+@dataclass(slots=True)
+class _Frame:
+    """One named frame: a model body or site, or a temporary frame."""
+
+    name: str
+    kind: str  # "body", "site" or "temporary"
+    index: int  # body or site id; -1 for temporary frames
+    body: int  # the MuJoCo body this frame moves with
+    parent: str | None = None  # temporary frames only
+    rotation: np.ndarray | None = None  # pose in the parent (temporary frames only)
+    translation: np.ndarray | None = None
+
+
+class FrameTree:
+    """Named frames over a kinematic MuJoCo model, posed by the arm's joints.
+
+    Call `update(q)` once per control cycle; `pose`, `relative` and
+    `jacobian` then read the frames at that configuration.
+    """
+
+    def __init__(self, model: mujoco.MjModel | mink.Configuration,
+                 joints: Sequence[str]) -> None:
+        """Build the tree.
+
+        Args:
+            model: the controller's kinematic model, or a mink configuration of it.
+            joints: names of the arm joints, the controlled coordinates, in order.
+        """
+        if isinstance(model, mink.Configuration):
+            self.configuration = model
+        else:
+            self.configuration = mink.Configuration(model)
+        self.model = self.configuration.model
+        self.data = self.configuration.data
+        m = self.model
+        self.joints: tuple[str, ...] = tuple(joints)
+        joint_ids = []
+        for name in self.joints:
+            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
+            if jid < 0:
+                known = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j)
+                         for j in range(m.njnt)]
+                raise WorkbenchError(f"unknown joint {name!r}{_suggest(name, known)}")
+            if int(m.jnt_type[jid]) not in (int(mujoco.mjtJoint.mjJNT_HINGE),
+                                            int(mujoco.mjtJoint.mjJNT_SLIDE)):
+                raise WorkbenchError(f"joint {name!r} is not a hinge or slide joint")
+            joint_ids.append(jid)
+        qpos = np.array([m.jnt_qposadr[j] for j in joint_ids], dtype=int)
+        dofs = np.array([m.jnt_dofadr[j] for j in joint_ids], dtype=int)
+        self._qpos_index: slice | np.ndarray = _as_slice(qpos)
+        self._dof_index: slice | np.ndarray = _as_slice(dofs)
+        self._jacp = np.zeros((3, m.nv))
+        self._jacr = np.zeros((3, m.nv))
+        self._frames: dict[str, _Frame] = {}
+        for b in range(m.nbody):
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
+            if name:
+                frame = _Frame(name, "body", b, b)
+                self._frames[name] = frame
+                self._frames[_BODY_PREFIX + name] = frame
+        for s in range(m.nsite):
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, s)
+            if name:
+                self._frames[name] = _Frame(name, "site", s, int(m.site_bodyid[s]))
+        self.update()
+
+    # -- configuration -------------------------------------------------------
+
+    @property
+    def n_joints(self) -> int:
+        """Number of arm joints (Jacobian columns)."""
+        return len(self.joints)
+
+    @property
+    def q(self) -> np.ndarray:
+        """Current arm joint positions (a copy)."""
+        return self.data.qpos[self._qpos_index].copy()
+
+    def update(self, q: np.ndarray | None = None) -> None:
+        """Set the configuration and recompute the frames.
+
+        Args:
+            q: the arm joint positions (``n_joints`` values, order of `joints`),
+                or a full ``qpos`` of the model (gripper joints included);
+                None recomputes at the current configuration.
+        """
+        if q is not None:
+            n = len(q)
+            if n == len(self.joints):
+                self.data.qpos[self._qpos_index] = q
+            elif n == self.model.nq:
+                self.data.qpos[:] = q
+            else:
+                raise WorkbenchError(
+                    f"configuration has {n} values; expected {len(self.joints)} "
+                    f"arm joints or the model's {self.model.nq} positions")
+        self.configuration.update()
+
+    # -- frames ---------------------------------------------------------------
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._frames
+
+    def __iter__(self) -> Iterator[str]:
+        """Frame names (the ``body:`` aliases left out)."""
+        return (n for n in self._frames if not n.startswith(_BODY_PREFIX))
+
+    def names(self) -> list[str]:
+        """All frame names, model frames first, then temporary ones."""
+        return list(self)
+
+    def temporary_frames(self) -> list[str]:
+        """Names of the temporary frames, in the order they were added."""
+        return [n for n, f in self._frames.items() if f.kind == "temporary"]
+
+    def is_fixed(self, name: str) -> bool:
+        """Whether the frame stays put whatever the joints do (welded to the world)."""
+        return int(self.model.body_weldid[self._frame(name).body]) == 0
+
+    def add_frame(self, name: str, parent: str, pose: pin.SE3) -> None:
+        """Add a temporary frame at `pose` relative to `parent`, moving with it."""
+        if name in self._frames:
+            raise WorkbenchError(f"frame {name!r} already exists")
+        parent_frame = self._frame(parent)
+        self._frames[name] = _Frame(name, "temporary", -1, parent_frame.body, parent,
+                                    np.array(pose.rotation), np.array(pose.translation))
+
+    def copy_frame(self, name: str, source: str, parent: str) -> None:
+        """Add a temporary frame at `source`'s current world pose, fixed to `parent`.
+
+        Typical use: freeze where a moving tool is now, relative to the world or
+        to a workpiece, as the reference of a relative motion.
+        """
+        self.add_frame(name, parent, self.relative(parent, source))
+
+    def remove_frame(self, name: str) -> None:
+        """Remove a temporary frame (model frames cannot be removed)."""
+        frame = self._frame(name)
+        if frame.kind != "temporary":
+            raise WorkbenchError(f"frame {name!r} belongs to the model; only temporary "
+                                 "frames can be removed")
+        children = [n for n, f in self._frames.items() if f.parent == name]
+        if children:
+            raise WorkbenchError(f"frame {name!r} is the parent of "
+                                 f"{', '.join(map(repr, children))}; remove those first")
+        del self._frames[name]
+
+    def check(self, name: str) -> None:
+        """Raise `WorkbenchError` (with close matches) if `name` is not a frame."""
+        self._frame(name)
+
+    # -- poses and Jacobians --------------------------------------------------
+
+    def pose(self, name: str) -> pin.SE3:
+        """World pose of a frame at the current configuration."""
+        rotation, translation = self.world(name)
+        return pin.SE3(rotation, translation)
+
+    def relative(self, base: str, tip: str) -> pin.SE3:
+        """Pose of `tip` in `base` (``T_base_tip``)."""
+        rb, pb = self.world(base)
+        rt, pt = self.world(tip)
+        return pin.SE3(rb.T @ rt, rb.T @ (pt - pb))
+
+    def world(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """World rotation (3x3) and origin (3,) of a frame, as numpy arrays.
+
+        The fast form of `pose`; for model frames the arrays are read-only
+        views into the model data, valid until the next `update`.
+        """
+        frame = self._frame(name)
+        return self._world(frame)
+
+    def _world(self, frame: _Frame) -> tuple[np.ndarray, np.ndarray]:
+        d = self.data
+        if frame.kind == "site":
+            return d.site_xmat[frame.index].reshape(3, 3), d.site_xpos[frame.index]
+        if frame.kind == "body":
+            return d.xmat[frame.index].reshape(3, 3), d.xpos[frame.index]
+        rp, pp = self._world(self._frames[frame.parent])  # type: ignore[index]
+        return rp @ frame.rotation, pp + rp @ frame.translation
+
+    def jacobian(self, name: str) -> np.ndarray:
+        """World-aligned frame Jacobian ``[v; omega]`` (6 x n_joints) of a frame."""
+        frame = self._frame(name)
+        return self._jacobian(frame, self._world(frame)[1])
+
+    def _jacobian(self, frame: _Frame, origin: np.ndarray) -> np.ndarray:
+        jac = np.empty((6, len(self.joints)))
+        if self.model.body_weldid[frame.body] == 0:
+            jac.fill(0.0)
+            return jac
+        mujoco.mj_jac(self.model, self.data, self._jacp, self._jacr, origin, frame.body)
+        jac[:3] = self._jacp[:, self._dof_index]
+        jac[3:] = self._jacr[:, self._dof_index]
+        return jac
+
+    def relative_jacobian(self, base: str, tip: str) -> np.ndarray:
+        """Jacobian (6 x n_joints) of the motion of `tip` relative to `base`.
+
+        Maps arm joint velocities to ``[dp/dt; omega]`` of ``T_base_tip = (R, p)``:
+        ``dp/dt`` is the rate of the translation p (tip origin seen from the
+        base, in base axes) and ``omega = (dR/dt R^T)^v`` the relative angular
+        velocity, in base axes. This is the twist that the chains'
+        ``coordinate_jacobian`` expects.
+        """
+        jac, _, _ = self._relative_jacobian(self._frame(base), self._frame(tip))
+        return jac
+
+    def _relative_jacobian(self, base: _Frame, tip: _Frame
+                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Relative Jacobian, and ``T_base_tip`` as (rotation, translation)."""
+        rb, pb = self._world(base)
+        rt, pt = self._world(tip)
+        offset = pt - pb
+        jac = self._jacobian(tip, pt)
+        if self.model.body_weldid[base.body] != 0:
+            jb = self._jacobian(base, pb)
+            jac -= jb
+            # less the velocity of the base-fixed point at the tip: v_b + omega_b x offset
+            jac[:3] -= np.cross(jb[3:].T, offset).T
+        rbt = rb.T
+        jac[:3] = rbt @ jac[:3]
+        jac[3:] = rbt @ jac[3:]
+        return jac, rbt @ rt, rbt @ offset
+
+    def _frame(self, name: str) -> _Frame:
+        try:
+            return self._frames[name]
+        except (KeyError, TypeError):
+            raise WorkbenchError(f"unknown frame {name!r}{_suggest(name, self.names())}"
+                                 ) from None
+
+
+def _suggest(name: object, known: Sequence[str | None]) -> str:
+    """`` (did you mean 'a', 'b'?)`` for close matches, else a few known names."""
+    candidates = [k for k in known if k]
+    close = difflib.get_close_matches(str(name), candidates, n=3, cutoff=0.6)
+    if close:
+        return f" (did you mean {', '.join(map(repr, close))}?)"
+    shown = ", ".join(candidates[:12]) + (", ..." if len(candidates) > 12 else "")
+    return f"; known: {shown}"
+
+
+def _as_slice(index: np.ndarray) -> slice | np.ndarray:
+    """A slice when the indices are consecutive (a view, no copy), else the array."""
+    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
+        return slice(int(index[0]), int(index[0]) + len(index))
+    return index

@@ -1,0 +1,205 @@
+"""Kinematic loop: feature coordinates chi, their Jacobian d(chi)/dq, the wrench.
+
+The paper's Listing 2 closes a loop twice from the robot's base link to the
+tool: through the robot (``robot.chain``: base_link -> ee_link, posed by q;
+``ch_tool``: ee_link -> tool, an object chain) and through the task
+(``ch_target``: base_link -> target, object; ``ch_feature``: target -> tool,
+feature). `KinematicLoop` checks that the two paths connect chain to chain
+and end at the same frame, then reads everything from a `FrameTree`: every
+frame of the loop is a frame of the tree, so the object chains' transforms
+are the tree's and the loop is closed by construction. (A virtual chain with
+intermediate frames that exist nowhere but in the loop is not supported: give
+such frames to the tree as temporary frames.)
+
+`evaluate` (after `FrameTree.update(q)`) concatenates the coordinates of the
+loop's ``feature`` chains, robot chains first, in order; a name that occurs
+in two chains is qualified with the chain's label (``ch_feature.x``).
+
+Wrench convention. `wrench` returns the sensor's reading expressed at the
+*feature frame*: origin at the tool (the tip of the last feature pose chain),
+axes of the target (that chain's base). These are the axes and the reference
+point of the twist that the Cartesian chain's x, y, z differentiate, so force
+and velocity pair up (power = wrench . twist) and an x force task pairs with
+the x coordinate. The sign is the sensor's, unchanged: MuJoCo's force/torque
+sensor on a site reports the wrench that the site body's parent exerts on it
+(the robot side on the tool side; a hanging tool reads +m g upward, a tool
+pressing down on a table reads a downward force). Taring is the caller's.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import NamedTuple
+
+import numpy as np
+import pinocchio as pin
+
+from workbench.errors import WorkbenchError
+from workbench.kinematics.chains import Chain, JointChain, PoseChain
+from workbench.kinematics.frames import FrameTree
+
+
+class LoopState(NamedTuple):
+    """The loop at one configuration: chi, its names, d(chi)/dq (n x n_joints)."""
+
+    values: np.ndarray
+    names: tuple[str, ...]
+    jacobian: np.ndarray
+
+
+class KinematicLoop:
+    """Robot chains and feature chains closing a loop over a `FrameTree`."""
+
+    def __init__(self, tree: FrameTree, robot_chains: Sequence[Chain],
+                 feature_chains: Sequence[Chain], *, name: str | None = None,
+                 where: str | None = None) -> None:
+        """Validate the loop and prepare its evaluation.
+
+        Raises:
+            WorkbenchError: a chain names an unknown frame, a chain's base is
+                not the previous chain's tip, or the two paths do not end at
+                the same frame.
+        """
+        self.tree = tree
+        self.robot_chains = tuple(robot_chains)
+        self.feature_chains = tuple(feature_chains)
+        self.name = name
+        self.where = where
+        self._check_frames()
+        self._check_connected()
+        self._parts: list[tuple[Chain, slice, object]] = []
+        names: list[str] = []
+        for chain in self.robot_chains + self.feature_chains:
+            if not chain.is_feature:
+                continue
+            if isinstance(chain, PoseChain):
+                coordinates: tuple[str, ...] = chain.coordinates
+                frames: object = (tree._frame(chain.base), tree._frame(chain.tip))
+            elif isinstance(chain, JointChain):
+                coordinates = chain.joints or tree.joints
+                frames = self._joint_selection(chain, coordinates)
+            else:
+                raise WorkbenchError(f"chain {chain.label!r}: a {type(chain).__name__} "
+                                     "provides no feature coordinates", where=chain.where)
+            self._parts.append((chain, slice(len(names), len(names) + len(coordinates)),
+                                frames))
+            names.extend(coordinates)
+        self.coordinates: tuple[str, ...] = _qualified(names, self._parts)
+        """Names of the feature coordinates, in the order of `evaluate`'s values."""
+        self._wrench_chain = next((c for c in reversed(self.feature_chains)
+                                   if c.is_feature and isinstance(c, PoseChain)), None)
+
+    # -- validation -----------------------------------------------------------
+
+    def _check_frames(self) -> None:
+        problems = []
+        for chain in self.robot_chains + self.feature_chains:
+            for role in ("base", "tip"):
+                frame = getattr(chain, role)
+                try:
+                    self.tree.check(frame)
+                except WorkbenchError as err:
+                    problems.append(WorkbenchError(f"chain {chain.label!r} {role}: "
+                                                   f"{err.message}", where=chain.where))
+        if problems:
+            raise WorkbenchError.several(problems)
+
+    def _check_connected(self) -> None:
+        if not self.robot_chains or not self.feature_chains:
+            raise WorkbenchError(f"kinematic loop {self.name or ''!r} needs robot chains "
+                                 "and feature chains", where=self.where)
+        root = self.robot_chains[0].base
+        ends = []
+        for kind, chains in (("robot", self.robot_chains), ("feature", self.feature_chains)):
+            frame, previous = root, None
+            for chain in chains:
+                if chain.base != frame:
+                    after = (f"the tip of {previous.label!r}" if previous
+                             else "the robot's base, where the loop starts")
+                    raise WorkbenchError(
+                        f"{kind} chain {chain.label!r} does not connect: its base is "
+                        f"{chain.base!r}, but {after} is {frame!r}", where=chain.where)
+                frame, previous = chain.tip, chain
+            ends.append((frame, previous))
+        (robot_end, robot_last), (feature_end, feature_last) = ends
+        if robot_end != feature_end:
+            raise WorkbenchError(
+                f"kinematic loop {self.name or ''!r} does not close: the robot chains end at "
+                f"{robot_end!r} ({robot_last.label!r}), the feature chains at "
+                f"{feature_end!r} ({feature_last.label!r})",
+                where=feature_last.where or self.where)
+
+    def _joint_selection(self, chain: JointChain, joints: Sequence[str]) -> np.ndarray:
+        index = {j: i for i, j in enumerate(self.tree.joints)}
+        missing = [j for j in joints if j not in index]
+        if missing:
+            raise WorkbenchError(f"chain {chain.label!r}: {', '.join(map(repr, missing))} "
+                                 f"not among the arm joints {', '.join(self.tree.joints)}",
+                                 where=chain.where)
+        return np.array([index[j] for j in joints], dtype=int)
+
+    # -- evaluation -----------------------------------------------------------
+
+    def evaluate(self) -> LoopState:
+        """chi, names and d(chi)/dq at the tree's current configuration.
+
+        The arrays are new on every call (safe to keep).
+        """
+        tree = self.tree
+        n = len(self.coordinates)
+        values = np.empty(n)
+        jacobian = np.empty((n, tree.n_joints))
+        for chain, rows, frames in self._parts:
+            if isinstance(chain, PoseChain):
+                base, tip = frames  # type: ignore[misc]
+                twist_jac, rotation, translation = tree._relative_jacobian(base, tip)
+                chain.evaluate(rotation, translation, twist_jac, values[rows],
+                               jacobian[rows])
+            else:
+                selected = frames
+                values[rows] = tree.data.qpos[tree._qpos_index][selected]  # type: ignore[index]
+                jacobian[rows] = 0.0
+                jacobian[rows, selected] = np.eye(len(selected))  # type: ignore[arg-type]
+        return LoopState(values, self.coordinates, jacobian)
+
+    def feature_frame(self) -> pin.SE3:
+        """World pose of the feature frame: tool origin, target axes (see module doc)."""
+        chain = self._require_wrench_chain()
+        rotation, _ = self.tree.world(chain.base)
+        _, origin = self.tree.world(chain.tip)
+        return pin.SE3(rotation, origin)
+
+    def wrench(self, sensor_frame: str, wrench_in_sensor: np.ndarray) -> np.ndarray:
+        """The sensor's wrench ``[force; torque]`` expressed at the feature frame.
+
+        Args:
+            sensor_frame: the frame of the force/torque sensor (its site).
+            wrench_in_sensor: 6 values, force then torque, at the sensor origin
+                in sensor axes (MuJoCo's ``force`` and ``torque`` sensors).
+
+        Returns:
+            ``[force; torque]`` (6,): force in target axes, torque about the
+            tool origin in target axes.
+        """
+        sensor = self.tree.pose(sensor_frame)
+        feature_from_sensor = self.feature_frame().actInv(sensor)
+        reading = np.asarray(wrench_in_sensor, dtype=float)
+        if reading.shape != (6,):
+            raise WorkbenchError(f"a wrench has 6 values (force, torque), not {reading.shape}")
+        return feature_from_sensor.act(pin.Force(reading)).vector
+
+    def _require_wrench_chain(self) -> PoseChain:
+        if self._wrench_chain is None:
+            raise WorkbenchError(f"kinematic loop {self.name or ''!r} has no feature pose "
+                                 "chain, hence no feature frame", where=self.where)
+        return self._wrench_chain
+
+
+def _qualified(names: list[str], parts: list[tuple[Chain, slice, object]]) -> tuple[str, ...]:
+    """Names, with ``label.`` in front of those that occur in more than one chain."""
+    result = list(names)
+    for chain, rows, _ in parts:
+        for i in range(rows.start, rows.stop):
+            if names.count(names[i]) > 1:
+                result[i] = f"{chain.label}.{names[i]}"
+    return tuple(result)
