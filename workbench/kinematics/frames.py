@@ -20,6 +20,12 @@ frame's spatial velocity ``[v; omega]`` (6 x n): ``v`` is the velocity of the
 frame's origin and ``omega`` its angular velocity, both in world axes
 (MuJoCo's ``mj_jac``, pinocchio's ``LOCAL_WORLD_ALIGNED``).
 
+`update` runs ``mj_kinematics`` and ``mj_comPos`` only -- what poses and
+Jacobians need -- not ``mj_makeConstraint`` as `mink.Configuration.update`
+does for models with equality constraints (the Panda's finger coupling).
+Call ``configuration.update()`` if mink's equality tasks share the tree's
+configuration.
+
 MuJoCo was measured faster here than a pinocchio model of the same MJCF once
 the Python overhead is counted (both a few microseconds), and it keeps every
 site, world-fixed ones included, so the tree uses MuJoCo through mink.
@@ -137,7 +143,8 @@ class FrameTree:
                 raise WorkbenchError(
                     f"configuration has {n} values; expected {len(self.joints)} "
                     f"arm joints or the model's {self.model.nq} positions")
-        self.configuration.update()
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_comPos(self.model, self.data)  # cdof, subtree_com: for mj_jac
 
     # -- frames ---------------------------------------------------------------
 
