@@ -1,0 +1,51 @@
+"""The skill workbench: prototype-based, force-controlled assembly skills.
+
+>>> import workbench as wb
+>>> lib = wb.load("my_skills.xml")          # core prototypes come along  # doctest: +SKIP
+>>> lib["my_lin_motion"].monitors.monitor.coordinates.value                # doctest: +SKIP
+['z']
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .errors import WorkbenchError
+from .model import Library, Parameter
+
+ROOT = Path(__file__).resolve().parents[1]
+SKILLS = ROOT / "skills"
+CORE = SKILLS / "core"
+ROBOTS = ROOT / "robots"
+
+
+def load(*paths: str | Path, core: bool = True, library: bool = False,
+         robot: str | None = None) -> Library:
+    """Load DSL files or folders into a new library.
+
+    `core` loads ``skills/core/`` first (the base prototypes everything uses);
+    `library` the whole ``skills/`` folder; `robot` a robot's descriptor
+    (``"panda"``, ``"ur5e"``), which defines the global ``robot``.
+    """
+    lib = Library()
+    first: list[Path] = []
+    if library:
+        first.append(SKILLS)
+    elif core:
+        first.append(CORE)
+    if robot is not None:
+        first.append(robot_descriptor(robot))
+    lib.load(*first, *paths)
+    return lib
+
+
+def robot_descriptor(name: str) -> Path:
+    """The DSL descriptor of a robot in ``robots/``."""
+    path = ROBOTS / name / "robot.xml"
+    if not path.exists():
+        known = sorted(p.parent.name for p in ROBOTS.glob("*/robot.xml"))
+        raise WorkbenchError(f"unknown robot '{name}' (known: {', '.join(known) or 'none'})")
+    return path
+
+
+__all__ = ["load", "Library", "Parameter", "WorkbenchError", "robot_descriptor"]

@@ -1,0 +1,78 @@
+"""Writing definitions back as DSL: a clone writes only what it states itself.
+
+Python edits are definitions too (`member` shadows), so the export of a
+refined skill is a small file that loads back to the same resolved model.
+"""
+
+from __future__ import annotations
+
+from lxml import etree
+
+from ..model.node import MEMBER, Node
+from ..model.values import format_value
+
+_INDENT = "  "
+
+
+def _text_of(node: Node) -> str:
+    if not node.from_python:
+        return str(node.text)
+    kind = node._parsed[0] if node._parsed else None
+    if kind is None:
+        kind = _kind_from_native(node.text)
+    return format_value(kind, node.text)
+
+
+def _kind_from_native(value: object) -> str:
+    if isinstance(value, list):
+        inner = value[0] if value else ""
+        return _kind_from_native(inner) + "_csv"
+    if isinstance(value, bool):
+        return "bool"
+    if isinstance(value, int):
+        return "int"
+    if isinstance(value, float):
+        return "float"
+    return "string"
+
+
+def _element(node: Node) -> etree._Element:
+    el = etree.Element(node.tag)
+    if node.id is not None:
+        el.set("id", node.id)
+    if node.index is not None and node.tag == MEMBER:
+        el.set("index", str(node.index))
+    if node.proto is not None:
+        el.set("prototype", node.proto)
+    if node.ref is not None:
+        el.set("reference_id", node.ref)
+    if node.meta is not None and node.meta.entries:
+        meta = etree.SubElement(el, "meta")
+        for e in node.meta.entries:
+            meta.append(_element(e))
+    for e in node.entries:
+        el.append(_element(e))
+    if node.has_value:
+        text = _text_of(node)
+        if len(el):
+            # a value beside members goes in front of them
+            el.text = text
+        else:
+            el.text = text
+    return el
+
+
+def node_to_xml(node: Node) -> str:
+    """One definition as DSL text."""
+    el = _element(node)
+    etree.indent(el, space=_INDENT)
+    return etree.tostring(el, encoding="unicode")
+
+
+def library_to_xml(nodes: list[Node]) -> str:
+    """A ``<library>`` file holding the given top-level definitions."""
+    root = etree.Element("library")
+    for n in nodes:
+        root.append(_element(n))
+    etree.indent(root, space=_INDENT)
+    return etree.tostring(root, encoding="unicode", xml_declaration=False) + "\n"

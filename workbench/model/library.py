@@ -1,0 +1,375 @@
+"""The library: global prototype names, loading, edits with undo/redo.
+
+Prototype names are global (DESIGN §3.4): the top-level ids of all loaded
+files and the ids given to `clone()`. Loading is all-or-nothing: files are
+read and checked into a staging area, and only a clean result is merged, so
+nothing half-loaded stays after an error. Every edit made in Python is one
+undoable step; an edit that fails changes nothing.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from ..errors import WorkbenchError
+from . import inheritance as inh
+from .builtin import meta_base, primitives
+from .node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node
+from .parameter import Parameter, _split_path, coerce_for
+from .restrictions import violation
+from .values import is_basic
+
+_PACKAGE_DIR = str(Path(__file__).resolve().parents[1])
+
+
+class Library:
+    """All loaded parameters by global name.
+
+    >>> import workbench as wb
+    >>> lib = wb.load("skills")                      # doctest: +SKIP
+    >>> lib["lin_motion"].clone("down", axes="z", offsets=0.05)   # doctest: +SKIP
+    >>> lib.undo()                                   # doctest: +SKIP
+    """
+
+    def __init__(self) -> None:
+        self._globals: dict[str, Node] = primitives()
+        self._meta_base = meta_base()
+        self._gen = 0
+        self._gchains: dict[str, inh.Chain] = {}
+        self._gchains_gen = 0
+        self._views: dict[str, Parameter] = {}
+        self._resolving: set[tuple[int, str]] = set()
+        self._files: list[Path] = []
+        self._undo: list[list[tuple[Callable[[], None], Callable[[], None]]]] = []
+        self._redo: list[list[tuple[Callable[[], None], Callable[[], None]]]] = []
+        self._txn: list[tuple[Callable[[], None], Callable[[], None]]] | None = None
+
+    # ----------------------------------------------------------------- names
+    def __getitem__(self, name: str) -> Parameter:
+        if "." in name or "[" in name:
+            head, *rest = _split_path(name)
+            view = self[str(head)]
+            for part in rest:
+                view = view[part]
+            return view
+        view = self._global_view(name)
+        if view is None:
+            raise WorkbenchError(f"unknown parameter '{name}'{self._did_you_mean(name)}")
+        return view
+
+    def __contains__(self, name: object) -> bool:
+        return isinstance(name, str) and name in self._globals
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.ids())
+
+    def __len__(self) -> int:
+        return len(self.ids())
+
+    def ids(self, file: str | Path | None = None) -> list[str]:
+        """Top-level ids (not the built-in primitives), optionally of one file."""
+        out = [k for k, n in self._globals.items() if n.tag != PRIMITIVE]
+        if file is not None:
+            target = str(Path(file).resolve())
+            out = [k for k in out if _file_of(self._globals[k]) == target]
+        return out
+
+    @property
+    def files(self) -> list[Path]:
+        return list(self._files)
+
+    def _did_you_mean(self, name: str) -> str:
+        near = difflib.get_close_matches(name, list(self._globals), n=1)
+        return f" (did you mean '{near[0]}'?)" if near else ""
+
+    def _global_view(self, name: str) -> Parameter | None:
+        view = self._views.get(name)
+        if view is not None:
+            return view
+        if name not in self._globals:
+            return None
+        view = Parameter(self, None, name, self._global_chain(name, None))
+        self._views[name] = view
+        return view
+
+    def _global_chain(self, name: str, user: Node | None) -> inh.Chain:
+        if self._gchains_gen != self._gen:
+            self._gchains.clear()
+            self._gchains_gen = self._gen
+        chain = self._gchains.get(name)
+        if chain is not None:
+            return chain
+        seen: list[str] = []
+        nodes: list[Node] = []
+        current = name
+        while True:
+            node = self._globals.get(current)
+            if node is None:
+                where_node = self._globals[seen[-1]] if seen else user
+                raise WorkbenchError(
+                    f"unknown prototype '{current}'{self._did_you_mean(current)}",
+                    where_node.where if where_node is not None else None)
+            if current in seen:
+                cycle = " → ".join(seen[seen.index(current):] + [current])
+                raise WorkbenchError(f"cycle of prototypes: {cycle}", node.where)
+            seen.append(current)
+            nodes.append(node)
+            if node.tag == PRIMITIVE:
+                break
+            current = node.proto or ""
+        chain = tuple(nodes)
+        self._gchains[name] = chain
+        return chain
+
+    # --------------------------------------------------------------- loading
+    def load(self, *paths: str | Path) -> Library:
+        """Load DSL files or folders (recursively, ``*.xml``) into this library.
+
+        All-or-nothing: on any error a `WorkbenchError` lists every problem and
+        the library is as it was.
+        """
+        from ..dsl.reader import read_file
+        from .validate import validate
+
+        files = _expand(paths)
+        known = {str(f) for f in self._files}
+        files = [f for f in files if str(f) not in known]
+        staged: dict[str, Node] = {}
+        problems: list[WorkbenchError] = []
+        for f in files:
+            try:
+                nodes = read_file(f)
+            except WorkbenchError as err:
+                problems.extend(err.problems)
+                continue
+            for node in nodes:
+                other = staged.get(node.id or "") or self._globals.get(node.id or "")
+                if other is not None:
+                    problems.append(WorkbenchError(
+                        f"duplicate top-level id '{node.id}' (first defined at "
+                        f"{other.where})", node.where))
+                    continue
+                staged[node.id or ""] = node
+        if problems:
+            raise WorkbenchError.several(problems)
+        # Merge tentatively, validate, and roll back on any problem.
+        for k, node in staged.items():
+            self._globals[k] = node
+        self._bump()
+        problems = validate(self, list(staged))
+        if problems:
+            for k in staged:
+                del self._globals[k]
+            self._bump()
+            raise WorkbenchError.several(problems)
+        self._files.extend(files)
+        return self
+
+    # ------------------------------------------------------------- checking
+    def check(self, strict: bool = True) -> list[WorkbenchError]:
+        """Problems in the loaded library; strict resolves every reachable reference."""
+        from .validate import check_references
+        return check_references(self, self.ids()) if strict else []
+
+    # --------------------------------------------------------------- editing
+    def _bump(self) -> None:
+        self._gen += 1
+        self._views.clear()
+
+    @contextmanager
+    def edit(self) -> Iterator[None]:
+        """Group edits into one undo step; on an error inside, all are undone."""
+        if self._txn is not None:
+            yield
+            return
+        self._txn = []
+        try:
+            yield
+        except BaseException:
+            ops, self._txn = self._txn, None
+            for _do, undo in reversed(ops):
+                undo()
+            self._bump()
+            raise
+        ops, self._txn = self._txn, None
+        if ops:
+            self._undo.append(ops)
+            self._redo.clear()
+
+    def _apply(self, do: Callable[[], None], undo: Callable[[], None]) -> None:
+        with self.edit():
+            assert self._txn is not None
+            do()
+            self._txn.append((do, undo))
+            self._bump()
+
+    def undo(self) -> bool:
+        """Undo the last edit made in Python; False when there is none."""
+        if not self._undo:
+            return False
+        ops = self._undo.pop()
+        for _do, undo in reversed(ops):
+            undo()
+        self._redo.append(ops)
+        self._bump()
+        return True
+
+    def redo(self) -> bool:
+        """Redo the last undone edit; False when there is none."""
+        if not self._redo:
+            return False
+        ops = self._redo.pop()
+        for do, _undo in ops:
+            do()
+        self._undo.append(ops)
+        self._bump()
+        return True
+
+    def clone(self, new_id: str, prototype: str, **edits: Any) -> Parameter:
+        """Register ``new_id`` as a clone of ``prototype`` with the given edits.
+
+        >>> lib.clone("my_lin", "lin_motion", tool="grip_point", axes="z")  # doctest: +SKIP
+        """
+        if not new_id.isidentifier():
+            raise WorkbenchError(f"'{new_id}' is not a valid id")
+        if new_id in self._globals:
+            raise WorkbenchError(
+                f"duplicate top-level id '{new_id}' (first defined at "
+                f"{self._globals[new_id].where})", _caller())
+        if prototype not in self._globals:
+            raise WorkbenchError(f"unknown prototype '{prototype}'{self._did_you_mean(prototype)}",
+                                 _caller())
+        node = Node(tag=CLONE, id=new_id, proto=prototype, where=_caller(), top=new_id)
+        with self.edit():
+            self._apply(lambda: self._globals.__setitem__(new_id, node),
+                        lambda: self._globals.pop(new_id, None))
+            view = self[new_id]
+            for path, val in edits.items():
+                view[path.replace("__", ".")] = val
+        return self[new_id]
+
+    def _set_value(self, view: Parameter, new: Any) -> None:
+        kind = inh.kind_of(view._layers()) or view._kind()
+        if kind is None or not is_basic(kind):
+            raise WorkbenchError(
+                f"'{view.path}' is a {kind} parameter: assign to its members instead")
+        native = coerce_for(view, kind, new)
+        self._check_restrictions(view, native)
+        with self.edit():
+            node = self._own_node(view)
+            old = (node.has_value, node.text, node.from_python, node.ref, node._parsed)
+
+            def do() -> None:
+                node.has_value, node.text, node.from_python, node.ref = True, native, True, None
+                node._parsed = None
+
+            def undo() -> None:
+                node.has_value, node.text, node.from_python, node.ref, node._parsed = old
+
+            self._apply(do, undo)
+
+    def _check_restrictions(self, view: Parameter, native: Any) -> None:
+        meta = view.meta
+        r = meta["restrictions"]
+        problem = violation(native, r["enum"].value, r["min"].value, r["max"].value)
+        if problem:
+            raise WorkbenchError(f"{view.path}: {problem}")
+        if meta["visibility"].value == "hidden":
+            raise WorkbenchError(f"{view.path} is hidden and cannot be edited")
+
+    def _own_node(self, view: Parameter) -> Node:
+        """The definition in the path's top-level parameter that holds edits of
+        `view`, created (as `member` shadows, undoably) where missing."""
+        steps: list[Parameter] = []
+        v = view
+        while v._parent is not None:
+            steps.append(v)
+            v = v._parent
+        root = str(v._key)
+        node = self._globals[root]
+        if node.tag == PRIMITIVE or node.where == "<built-in>":
+            raise WorkbenchError(f"'{root}' is built in and cannot be edited")
+        where = _caller()
+        for step in reversed(steps):
+            parent = step._parent
+            assert parent is not None
+            key = step._key
+            pkind = parent._kind()
+            if key == NESTED_SLOT:
+                clone = next((e for e in node.entries if e.tag != MEMBER), None)
+                node = clone if clone is not None else node
+                continue
+            if isinstance(key, str):
+                found = node.find_entry(key)
+                if found is None:
+                    found = Node(tag=MEMBER, id=key, where=where, parent=node, top=root)
+                    self._append(node, found)
+                node = found
+                continue
+            # an anonymous list item, by position
+            assert pkind == "list"
+            item = parent._list_items()[key]
+            head = item.chain[0]
+            if head in node.entries:
+                node = head
+                continue
+            found = next((e for e in node.entries if e.tag == MEMBER and e.index == key), None)
+            if found is None:
+                found = Node(tag=MEMBER, index=key, where=where, parent=node, top=root)
+                self._append(node, found)
+            node = found
+        return node
+
+    def _append(self, parent: Node, child: Node) -> None:
+        self._apply(lambda: parent.entries.append(child),
+                    lambda: parent.entries.remove(child))
+
+    def export(self, ids: list[str] | None = None) -> str:
+        """DSL text of a ``<library>`` holding the given top-level parameters."""
+        from ..dsl.writer import library_to_xml
+        chosen = ids if ids is not None else self.ids()
+        return library_to_xml([self._globals[i] for i in chosen])
+
+    def __repr__(self) -> str:
+        return f"<Library: {len(self)} parameters from {len(self._files)} files>"
+
+
+def _file_of(node: Node) -> str | None:
+    if not node.where or ":" not in node.where:
+        return None
+    return str(Path(node.where.rsplit(":", 1)[0]).resolve())
+
+
+def _expand(paths: tuple[str | Path, ...]) -> list[Path]:
+    out: list[Path] = []
+    for p in paths:
+        path = Path(p)
+        if path.is_dir():
+            out.extend(sorted(q.resolve() for q in path.rglob("*.xml")))
+        elif path.exists():
+            out.append(path.resolve())
+        else:
+            raise WorkbenchError(f"no such file or folder: {path}")
+    seen: set[Path] = set()
+    return [p for p in out if not (p in seen or seen.add(p))]
+
+
+def _caller() -> str:
+    """file:line of the user code (notebook cell, script) that made an edit."""
+    frame = sys._getframe(1)
+    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIR):
+        frame = frame.f_back  # type: ignore[assignment]
+    if frame is None:
+        return "<python>"
+    name = frame.f_code.co_filename
+    try:
+        name = os.path.relpath(name)
+    except ValueError:
+        pass
+    return f"{name}:{frame.f_lineno}"

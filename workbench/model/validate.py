@@ -1,0 +1,236 @@
+"""Checks of loaded definitions.
+
+`validate` runs on every load (before anything is merged for good): every
+prototype exists and no prototype chain is a cycle; every `member` edits
+something its prototype has; every value parses as its kind and obeys its
+restrictions; ids are unique within a parameter; a nested holds a parameter of
+its declared type. References are lazy at load (DESIGN §3, last paragraph);
+`check_references` is the strict check of `workbench check`, which resolves
+every reference reachable from every top-level parameter.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..errors import WorkbenchError
+from . import inheritance as inh
+from .node import CLONE, MEMBER, NESTED_SLOT, REFERENCE, TYPE, Node
+from .parameter import Parameter, _parsed
+from .restrictions import violation
+from .values import is_basic
+
+if TYPE_CHECKING:
+    from .library import Library
+
+
+def validate(lib: Library, ids: list[str]) -> list[WorkbenchError]:
+    problems: list[WorkbenchError] = []
+    seen: set[str] = set()
+
+    def report(err: WorkbenchError) -> None:
+        for p in err.problems:
+            key = f"{p.where}|{p.message}"
+            if key not in seen:
+                seen.add(key)
+                problems.append(p)
+
+    for name in ids:
+        node = lib._globals[name]
+        try:
+            lib._global_chain(name, node)
+        except WorkbenchError as err:
+            report(err)
+            continue
+        view = lib._global_view(name)
+        assert view is not None
+        _walk(lib, view, node, report)
+    return problems
+
+
+def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
+    try:
+        chain = view._layers()
+        kind = inh.kind_of(chain)
+    except WorkbenchError as err:
+        report(err)
+        return
+    _check_value(view, node, kind, report)
+    if node.meta is not None:
+        _walk_meta(lib, view, node.meta, report)
+    if not node.entries or node.ref is not None:
+        return
+    if kind is None:
+        return
+    if is_basic(kind):
+        report(WorkbenchError(
+            f"{node.describe()}: a {kind} parameter has no members "
+            f"({node.entries[0].describe()} at line {_line(node.entries[0])})",
+            node.entries[0].where))
+        return
+    ids: dict[str, Node] = {}
+    for e in node.entries:
+        if e.id is not None and e.tag != MEMBER:
+            if e.id in ids:
+                report(WorkbenchError(
+                    f"duplicate id '{e.id}' in {view.path} (first at {ids[e.id].where})",
+                    e.where))
+                continue
+            ids[e.id] = e
+    if kind == "nested":
+        _check_nested(lib, view, node, report)
+        try:
+            content = view._child_or_none(NESTED_SLOT)
+        except WorkbenchError as err:
+            report(err)
+            return
+        if content is None:
+            return
+        for e in node.entries:
+            if e.tag == MEMBER:
+                _walk_entry(lib, content, e, e.id, report)
+            else:
+                _walk(lib, content, e, report)
+        return
+    for pos, e in enumerate(node.entries):
+        if kind == "dictionary":
+            if e.id is None:
+                report(WorkbenchError(
+                    f"{e.describe()} in dictionary {view.path} needs an id", e.where))
+                continue
+            _walk_entry(lib, view, e, e.id, report)
+        else:  # list
+            key: str | int | None = e.id if e.id is not None else e.index
+            if key is None:
+                key = _position(view, e)
+                if key is None:
+                    continue
+            _walk_entry(lib, view, e, key, report)
+        del pos
+
+
+def _walk_entry(lib: Library, parent: Parameter, e: Node, key: str | int | None,
+                report) -> None:  # noqa: ANN001
+    if key is None:
+        return
+    try:
+        kid = parent._child_or_none(key)
+    except WorkbenchError as err:
+        report(err)
+        return
+    if kid is None:
+        report(WorkbenchError(f"{e.describe()} edits nothing in {parent.path}", e.where))
+        return
+    if e.tag == REFERENCE:
+        return
+    _walk(lib, kid, e, report)
+
+
+def _position(view: Parameter, e: Node) -> int | None:
+    try:
+        for i, it in enumerate(view._list_items()):
+            if it.chain and it.chain[0] is e:
+                return i
+    except WorkbenchError:
+        return None
+    return None
+
+
+def _check_value(view: Parameter, node: Node, kind: str | None, report) -> None:  # noqa: ANN001
+    if node.has_value and node.ref is not None:
+        report(WorkbenchError(f"{node.describe()} has both a value and a reference_id",
+                              node.where))
+        return
+    if not node.has_value:
+        return
+    if kind is None:
+        return
+    if not is_basic(kind):
+        report(WorkbenchError(
+            f"{node.describe()}: a {kind} parameter cannot hold the value "
+            f"'{str(node.text).strip()[:40]}'", node.where))
+        return
+    try:
+        value = _parsed(node, kind)
+        r = view.meta["restrictions"]
+        problem = violation(value, r["enum"].value, r["min"].value, r["max"].value)
+    except WorkbenchError as err:
+        report(err)
+        return
+    if problem:
+        report(WorkbenchError(f"{node.describe()}: {problem}", node.where))
+
+
+def _check_nested(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
+    clones = [e for e in node.entries if e.tag in (CLONE, TYPE, REFERENCE)]
+    if len(clones) > 1:
+        report(WorkbenchError(
+            f"nested {view.path} holds exactly one parameter, got {len(clones)}",
+            clones[1].where))
+        return
+    if not clones or clones[0].tag == REFERENCE:
+        return
+    try:
+        declared = view.meta["type"].value
+    except WorkbenchError as err:
+        report(err)
+        return
+    if not declared:
+        return
+    e = clones[0]
+    try:
+        chain = lib._global_chain(e.proto or "", e)
+    except WorkbenchError as err:
+        report(err)
+        return
+    want = lib._globals.get(declared)
+    if want is None or not any(layer is want for layer in chain):
+        report(WorkbenchError(
+            f"{e.describe()} in nested {view.path} must derive from '{declared}', "
+            f"but its prototypes are {' → '.join(str(n.id) for n in chain)}", e.where))
+
+
+def _walk_meta(lib: Library, view: Parameter, meta: Node, report) -> None:  # noqa: ANN001
+    try:
+        mview = view.meta
+    except WorkbenchError as err:
+        report(err)
+        return
+    for e in meta.entries:
+        if e.id is None:
+            report(WorkbenchError(f"{e.describe()} in meta needs an id", e.where))
+            continue
+        _walk_entry(lib, mview, e, e.id, report)
+
+
+def _line(node: Node) -> str:
+    return (node.where or "?").rsplit(":", 1)[-1]
+
+
+def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
+    """Resolve every reference reachable from the given top-level parameters."""
+    problems: list[WorkbenchError] = []
+    seen: set[str] = set()
+    for name in ids:
+        view = lib._global_view(name)
+        if view is None:
+            continue
+        stack: list[Parameter] = [view]
+        while stack:
+            v = stack.pop()
+            try:
+                if v._ref_node() is not None:
+                    v._resolved()
+                    continue
+                kind = inh.kind_of(v._layers())
+                if kind in ("dictionary", "list", "nested"):
+                    stack.extend(reversed(list(v)))
+                elif kind is not None:
+                    v.value  # noqa: B018 - parse errors surface here
+            except WorkbenchError as err:
+                for p in err.problems:
+                    key = f"{p.where}|{p.message}"
+                    if key not in seen:
+                        seen.add(key)
+                        problems.append(p)
+    return problems

@@ -1,0 +1,125 @@
+"""Basic values: the kinds of basic parameters, parsing DSL text, writing it back.
+
+DESIGN §3.9: text is stripped of surrounding whitespace; bools read
+``true``/``false`` (any case) or ``1``/``0``; a csv list is comma-separated.
+A Python string given to a non-string basic is parsed as DSL text; any other
+native is checked and taken as is.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+SCALARS = ("string", "float", "int", "bool")
+BASIC_KINDS = SCALARS + tuple(f"{k}_csv" for k in SCALARS)
+CONTAINER_KINDS = ("dictionary", "list", "nested")
+ALL_KINDS = BASIC_KINDS + CONTAINER_KINDS
+
+Native = str | float | int | bool | list
+
+
+class ValueError_(Exception):
+    """A value that does not fit its kind (wrapped into WorkbenchError by callers)."""
+
+
+def is_basic(kind: str) -> bool:
+    return kind in BASIC_KINDS
+
+
+def scalar_of(kind: str) -> str:
+    return kind[:-4] if kind.endswith("_csv") else kind
+
+
+def _parse_scalar(scalar: str, text: str) -> str | float | int | bool:
+    if scalar == "string":
+        return text
+    if scalar == "float":
+        try:
+            value = float(text)
+        except ValueError:
+            raise ValueError_(f"'{text}' is not a float") from None
+        if math.isnan(value):
+            raise ValueError_(f"'{text}' is not a number")
+        return value
+    if scalar == "int":
+        try:
+            return int(text)
+        except ValueError:
+            raise ValueError_(f"'{text}' is not an int") from None
+    if scalar == "bool":
+        low = text.lower()
+        if low in ("true", "1"):
+            return True
+        if low in ("false", "0"):
+            return False
+        raise ValueError_(f"'{text}' is not a bool (true/false or 1/0)")
+    raise ValueError_(f"unknown kind {scalar}")
+
+
+def parse_text(kind: str, text: str) -> Native:
+    """DSL text of a basic parameter to its Python native."""
+    text = text.strip()
+    if kind.endswith("_csv"):
+        if text == "":
+            return []
+        scalar = scalar_of(kind)
+        return [_parse_scalar(scalar, part.strip()) for part in text.split(",")]
+    return _parse_scalar(kind, text)
+
+
+def _coerce_scalar(scalar: str, value: Any) -> str | float | int | bool:
+    if isinstance(value, str):
+        return _parse_scalar(scalar, value.strip())
+    if scalar == "string":
+        raise ValueError_(f"{value!r} is not a string")
+    if scalar == "bool":
+        if isinstance(value, bool):
+            return value
+        raise ValueError_(f"{value!r} is not a bool")
+    if isinstance(value, bool):
+        raise ValueError_(f"{value!r} is not a {scalar}")
+    if scalar == "int":
+        if isinstance(value, int) or (hasattr(value, "__index__")):
+            return int(value)
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+        raise ValueError_(f"{value!r} is not an int")
+    if scalar == "float":
+        try:
+            out = float(value)
+        except (TypeError, ValueError):
+            raise ValueError_(f"{value!r} is not a float") from None
+        if math.isnan(out):
+            raise ValueError_(f"{value!r} is not a number")
+        return out
+    raise ValueError_(f"unknown kind {scalar}")
+
+
+def coerce(kind: str, value: Any) -> Native:
+    """A value given in Python (native or DSL text) to the native of `kind`."""
+    if isinstance(value, str):
+        return parse_text(kind, value)
+    if kind.endswith("_csv"):
+        scalar = scalar_of(kind)
+        if not isinstance(value, list | tuple) and not hasattr(value, "tolist"):
+            return [_coerce_scalar(scalar, value)]
+        if hasattr(value, "tolist"):
+            value = value.tolist()
+        return [_coerce_scalar(scalar, v) for v in value]
+    return _coerce_scalar(kind, value)
+
+
+def _format_scalar(value: str | float | int | bool) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def format_value(kind: str, value: Native) -> str:
+    """A native back to DSL text (what `parse_text` reads back to the same value)."""
+    if kind.endswith("_csv"):
+        return ", ".join(_format_scalar(v) for v in value)  # type: ignore[union-attr]
+    return _format_scalar(value)  # type: ignore[arg-type]
