@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from . import dsl  # noqa: F401  (wb.dsl.reader.display_path in messages)
 from .errors import WorkbenchError
 from .model import Library, Parameter
 

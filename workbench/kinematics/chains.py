@@ -116,7 +116,7 @@ class PoseChain(Chain):
         """
         rpy = rpy_of(rotation)
         values[3:] = rpy
-        jacobian[3:] = rpy_rate_map(rpy) @ twist_jacobian[3:]
+        jacobian[3:] = np.dot(rpy_rate_map(rpy), twist_jacobian[3:])
         self._position(translation, twist_jacobian[:3], values, jacobian)
 
     def _position(self, p: np.ndarray, twist_jacobian: np.ndarray,
@@ -154,7 +154,7 @@ class CylindricalChain(PoseChain):
         d = np.array([[x * inv_rho, y * inv_rho, 0.0],
                       [-y * inv_rho_sq, x * inv_rho_sq, 0.0],
                       [0.0, 0.0, 1.0]])
-        jacobian[:3] = d @ twist_jacobian
+        jacobian[:3] = np.dot(d, twist_jacobian)
 
 
 class SphericalChain(PoseChain):
@@ -181,7 +181,7 @@ class SphericalChain(PoseChain):
         d = np.array([[x * inv_r, y * inv_r, z * inv_r],
                       [-y * inv_rho_sq, x * inv_rho_sq, 0.0],
                       [-x * k, -y * k, rho * inv_r_sq]])
-        jacobian[:3] = d @ twist_jacobian
+        jacobian[:3] = np.dot(d, twist_jacobian)
 
 
 class JointChain(Chain):

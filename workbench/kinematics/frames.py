@@ -49,15 +49,24 @@ _BODY_PREFIX = "body:"
 
 @dataclass(slots=True)
 class _Frame:
-    """One named frame: a model body or site, or a temporary frame."""
+    """One named frame: a model body or site, or a temporary frame.
+
+    `rotation` and `translation` are the pose relative to `anchor`, or the
+    world pose when `anchor` is None: for model frames, views into the MuJoCo
+    data (refreshed by every `FrameTree.update`); for a temporary frame on a
+    moving parent, its fixed pose in the nearest model frame it hangs from
+    (one composition per lookup, however deep the temporary frames nest); for
+    one that never moves, its world pose, computed once.
+    """
 
     name: str
     kind: str  # "body", "site" or "temporary"
-    index: int  # body or site id; -1 for temporary frames
     body: int  # the MuJoCo body this frame moves with
-    parent: str | None = None  # temporary frames only
-    rotation: np.ndarray | None = None  # pose in the parent (temporary frames only)
-    translation: np.ndarray | None = None
+    fixed: bool  # welded to the world: never moves, zero Jacobian
+    rotation: np.ndarray
+    translation: np.ndarray
+    parent: _Frame | None = None  # temporary frames: the frame they were added to
+    anchor: _Frame | None = None  # the model frame the pose is relative to
 
 
 class FrameTree:
@@ -98,19 +107,25 @@ class FrameTree:
         dofs = np.array([m.jnt_dofadr[j] for j in joint_ids], dtype=int)
         self._qpos_index: slice | np.ndarray = _as_slice(qpos)
         self._dof_index: slice | np.ndarray = _as_slice(dofs)
-        self._jacp = np.zeros((3, m.nv))
-        self._jacr = np.zeros((3, m.nv))
+        self._jac_buffer = np.zeros((6, m.nv))  # mj_jac's [jacp; jacr]
+        self._qpos = self.data.qpos  # views into the MuJoCo data, fetched once
+        weld = m.body_weldid
+        body_rotations = self.data.xmat.reshape(m.nbody, 3, 3)
+        site_rotations = self.data.site_xmat.reshape(m.nsite, 3, 3)
         self._frames: dict[str, _Frame] = {}
         for b in range(m.nbody):
             name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
             if name:
-                frame = _Frame(name, "body", b, b)
+                frame = _Frame(name, "body", b, bool(weld[b] == 0), body_rotations[b],
+                               self.data.xpos[b])
                 self._frames[name] = frame
                 self._frames[_BODY_PREFIX + name] = frame
-        for s in range(m.nsite):
-            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, s)
+        for i in range(m.nsite):
+            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, i)
             if name:
-                self._frames[name] = _Frame(name, "site", s, int(m.site_bodyid[s]))
+                body = int(m.site_bodyid[i])
+                self._frames[name] = _Frame(name, "site", body, bool(weld[body] == 0),
+                                            site_rotations[i], self.data.site_xpos[i])
         self.update()
 
     # -- configuration -------------------------------------------------------
@@ -123,7 +138,7 @@ class FrameTree:
     @property
     def q(self) -> np.ndarray:
         """Current arm joint positions (a copy)."""
-        return self.data.qpos[self._qpos_index].copy()
+        return self._qpos[self._qpos_index].copy()
 
     def update(self, q: np.ndarray | None = None) -> None:
         """Set the configuration and recompute the frames.
@@ -136,9 +151,9 @@ class FrameTree:
         if q is not None:
             n = len(q)
             if n == len(self.joints):
-                self.data.qpos[self._qpos_index] = q
+                self._qpos[self._qpos_index] = q
             elif n == self.model.nq:
-                self.data.qpos[:] = q
+                self._qpos[:] = q
             else:
                 raise WorkbenchError(
                     f"configuration has {n} values; expected {len(self.joints)} "
@@ -165,15 +180,25 @@ class FrameTree:
 
     def is_fixed(self, name: str) -> bool:
         """Whether the frame stays put whatever the joints do (welded to the world)."""
-        return int(self.model.body_weldid[self._frame(name).body]) == 0
+        return self._frame(name).fixed
 
     def add_frame(self, name: str, parent: str, pose: pin.SE3) -> None:
         """Add a temporary frame at `pose` relative to `parent`, moving with it."""
         if name in self._frames:
             raise WorkbenchError(f"frame {name!r} already exists")
-        parent_frame = self._frame(parent)
-        self._frames[name] = _Frame(name, "temporary", -1, parent_frame.body, parent,
-                                    np.array(pose.rotation), np.array(pose.translation))
+        up = self._frame(parent)
+        rotation, translation = np.array(pose.rotation), np.array(pose.translation)
+        if up.fixed:  # never moves: keep the world pose
+            anchor = None
+            rotation, translation = _compose(*self._world(up), rotation, translation)
+        elif up.anchor is None:  # a moving model frame
+            anchor = up
+        else:  # a temporary frame on a moving one: hang from its model frame
+            anchor = up.anchor
+            rotation, translation = _compose(up.rotation, up.translation, rotation,
+                                             translation)
+        self._frames[name] = _Frame(name, "temporary", up.body, up.fixed, rotation,
+                                    translation, up, anchor)
 
     def copy_frame(self, name: str, source: str, parent: str) -> None:
         """Add a temporary frame at `source`'s current world pose, fixed to `parent`.
@@ -189,7 +214,7 @@ class FrameTree:
         if frame.kind != "temporary":
             raise WorkbenchError(f"frame {name!r} belongs to the model; only temporary "
                                  "frames can be removed")
-        children = [n for n, f in self._frames.items() if f.parent == name]
+        children = [n for n, f in self._frames.items() if f.parent is frame]
         if children:
             raise WorkbenchError(f"frame {name!r} is the parent of "
                                  f"{', '.join(map(repr, children))}; remove those first")
@@ -221,29 +246,25 @@ class FrameTree:
         frame = self._frame(name)
         return self._world(frame)
 
-    def _world(self, frame: _Frame) -> tuple[np.ndarray, np.ndarray]:
-        d = self.data
-        if frame.kind == "site":
-            return d.site_xmat[frame.index].reshape(3, 3), d.site_xpos[frame.index]
-        if frame.kind == "body":
-            return d.xmat[frame.index].reshape(3, 3), d.xpos[frame.index]
-        rp, pp = self._world(self._frames[frame.parent])  # type: ignore[index]
-        return rp @ frame.rotation, pp + rp @ frame.translation
+    @staticmethod
+    def _world(frame: _Frame) -> tuple[np.ndarray, np.ndarray]:
+        anchor = frame.anchor
+        if anchor is None:
+            return frame.rotation, frame.translation
+        return _compose(anchor.rotation, anchor.translation, frame.rotation,
+                        frame.translation)
 
     def jacobian(self, name: str) -> np.ndarray:
         """World-aligned frame Jacobian ``[v; omega]`` (6 x n_joints) of a frame."""
         frame = self._frame(name)
-        return self._jacobian(frame, self._world(frame)[1])
+        return np.array(self._jacobian(frame, self._world(frame)[1]))
 
     def _jacobian(self, frame: _Frame, origin: np.ndarray) -> np.ndarray:
-        jac = np.empty((6, len(self.joints)))
-        if self.model.body_weldid[frame.body] == 0:
-            jac.fill(0.0)
-            return jac
-        mujoco.mj_jac(self.model, self.data, self._jacp, self._jacr, origin, frame.body)
-        jac[:3] = self._jacp[:, self._dof_index]
-        jac[3:] = self._jacr[:, self._dof_index]
-        return jac
+        if frame.fixed:
+            return np.zeros((6, len(self.joints)))
+        buffer = self._jac_buffer
+        mujoco.mj_jac(self.model, self.data, buffer[:3], buffer[3:], origin, frame.body)
+        return buffer[:, self._dof_index]  # a copy when the arm's dofs are not consecutive
 
     def relative_jacobian(self, base: str, tip: str) -> np.ndarray:
         """Jacobian (6 x n_joints) of the motion of `tip` relative to `base`.
@@ -263,16 +284,19 @@ class FrameTree:
         rb, pb = self._world(base)
         rt, pt = self._world(tip)
         offset = pt - pb
-        jac = self._jacobian(tip, pt)
-        if self.model.body_weldid[base.body] != 0:
-            jb = self._jacobian(base, pb)
-            jac -= jb
-            # less the velocity of the base-fixed point at the tip: v_b + omega_b x offset
-            jac[:3] -= np.cross(jb[3:].T, offset).T
+        n = len(self.joints)
+        if base.fixed:
+            world = self._jacobian(tip, pt)
+        else:
+            jb = self._jacobian(base, pb).copy()
+            world = self._jacobian(tip, pt) - jb
+            # less the velocity of the base-fixed point at the tip, v_b + omega_b x offset:
+            # omega_b x offset = -[offset]x omega_b (np.cross costs ~25 us here)
+            world[:3] += np.dot(pin.skew(offset), jb[3:])
         rbt = rb.T
-        jac[:3] = rbt @ jac[:3]
-        jac[3:] = rbt @ jac[3:]
-        return jac, rbt @ rt, rbt @ offset
+        # rotate the linear and the angular rows into base axes, in one product
+        jac = np.matmul(rbt, world.reshape(2, 3, n)).reshape(6, n)
+        return jac, np.dot(rbt, rt), np.dot(rbt, offset)
 
     def _frame(self, name: str) -> _Frame:
         try:
@@ -280,6 +304,12 @@ class FrameTree:
         except (KeyError, TypeError):
             raise WorkbenchError(f"unknown frame {name!r}{_suggest(name, self.names())}"
                                  ) from None
+
+
+def _compose(r1: np.ndarray, p1: np.ndarray, r2: np.ndarray, p2: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """``(r1, p1) * (r2, p2)`` as rotation and translation."""
+    return np.dot(r1, r2), p1 + np.dot(r1, p2)
 
 
 def _suggest(name: object, known: Sequence[str | None]) -> str:

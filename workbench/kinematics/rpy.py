@@ -24,6 +24,8 @@ determined by the rotation. What this module does there:
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pinocchio as pin
 
@@ -47,7 +49,7 @@ def rpy_rate_map(rpy: np.ndarray) -> np.ndarray:
     Exact inverse of pinocchio's WORLD rpy Jacobian away from pitch = +-90 deg,
     damped least squares within ``COS_PITCH_DAMPED`` of it (finite everywhere).
     """
-    cos_pitch = abs(np.cos(rpy[1]))
+    cos_pitch = abs(math.cos(rpy[1]))
     if cos_pitch >= COS_PITCH_DAMPED:
         return pin.rpy.computeRpyJacobianInverse(rpy, _WORLD)
     e = pin.rpy.computeRpyJacobian(rpy, _WORLD)

@@ -17,7 +17,8 @@ def primitives() -> dict[str, Node]:
     return {k: Node(tag=PRIMITIVE, id=k, kind=k, where=BUILTIN_WHERE, top=k) for k in ALL_KINDS}
 
 
-def _clone(id_: str, proto: str, text: str | None = None, entries: list[Node] | None = None) -> Node:
+def _clone(id_: str, proto: str, text: str | None = None,
+           entries: list[Node] | None = None) -> Node:
     node = Node(tag=CLONE, id=id_, proto=proto, where=BUILTIN_WHERE, top="meta")
     if text is not None:
         node.has_value, node.text = True, text

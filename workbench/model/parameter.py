@@ -37,7 +37,7 @@ Key = str | int
 _API = frozenset({
     "value", "id", "path", "kind", "where", "prototype", "meta", "clone", "explain", "diff",
     "to_xml", "keys", "items", "is_reference", "reference_id", "library", "content",
-    "description", "is_defined", "children", "get", "undefined",
+    "is_defined", "children", "get", "undefined",
 })
 
 
@@ -247,12 +247,9 @@ class Parameter:
     def meta(self) -> Parameter:
         """The meta dictionary (description, implementation, restrictions, …)."""
         res = self._resolved()
-        chain = inh.meta_chain(res._layers(), (res._lib._meta_base, res._lib._globals["dictionary"]))
+        base = (res._lib._meta_base, res._lib._globals["dictionary"])
+        chain = inh.meta_chain(res._layers(), base)
         return _MetaParameter(res._lib, res, "@meta", chain)
-
-    @property
-    def description(self) -> str | None:
-        return self.meta["description"].value
 
     @property
     def content(self) -> Parameter | None:

@@ -1,0 +1,183 @@
+"""Bad input: a clear WorkbenchError naming file:line and the element; the library unchanged."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import workbench as wb
+
+GOOD = """<library>
+  <clone id="base_skill" prototype="skill">
+    <clone id="speed" prototype="float">0.1</clone>
+  </clone>
+</library>
+"""
+
+CASES = {
+    "malformed": ("""<library>
+  <clone id="a" prototype="skill">
+    <clone id="x" prototype="float">1</clone>
+</library>
+""", 4, "malformed XML"),
+    "unknown_prototype": ("""<library>
+  <clone id="a" prototype="skill">
+    <clone id="x" prototype="flaot">1</clone>
+  </clone>
+</library>
+""", 3, "unknown prototype 'flaot' (did you mean 'float'?)"),
+    "duplicate_top_level": ("""<library>
+  <clone id="base_skill" prototype="skill"/>
+</library>
+""", 2, "duplicate top-level id 'base_skill'"),
+    "duplicate_in_dictionary": ("""<library>
+  <clone id="a" prototype="skill">
+    <clone id="x" prototype="float">1</clone>
+    <clone id="x" prototype="float">2</clone>
+  </clone>
+</library>
+""", 4, "duplicate id 'x' in a"),
+    "abc_for_float": ("""<library>
+  <clone id="a" prototype="base_skill">
+    <member id="speed">abc</member>
+  </clone>
+</library>
+""", 3, "'abc' is not a float"),
+    "cycle": ("""<library>
+  <clone id="a" prototype="b"/>
+  <clone id="b" prototype="c"/>
+  <clone id="c" prototype="a"/>
+</library>
+""", None, "cycle of prototypes"),
+    "nested_wrong_type": ("""<library>
+  <clone id="a" prototype="controller_assignment">
+    <member id="controller">
+      <clone prototype="monitor"/>
+    </member>
+  </clone>
+</library>
+""", 4, "must derive from 'controller'"),
+    "entity_expansion": ("""<?xml version="1.0"?>
+<!DOCTYPE lolz [
+ <!ENTITY lol "lol">
+ <!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">
+]>
+<library><clone id="a" prototype="string">&lol2;</clone></library>
+""", 2, "<!DOCTYPE> is not allowed"),
+    "external_entity": ("""<!DOCTYPE library [<!ENTITY xxe SYSTEM "file:///etc/passwd">]>
+<library><clone id="a" prototype="string">&xxe;</clone></library>
+""", 1, "not allowed"),
+    "member_edits_nothing": ("""<library>
+  <clone id="a" prototype="base_skill">
+    <member id="sped">0.2</member>
+  </clone>
+</library>
+""", 3, "edits nothing"),
+}
+
+
+@pytest.fixture
+def lib(tmp_path: Path) -> wb.Library:
+    good = tmp_path / "good.xml"
+    good.write_text(GOOD)
+    return wb.load(good)
+
+
+def _snapshot(lib: wb.Library) -> tuple[list[str], object]:
+    return lib.ids(), lib["base_skill"].value
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_input_names_file_line_and_leaves_library_unchanged(
+        case: str, lib: wb.Library, tmp_path: Path) -> None:
+    text, line, message = CASES[case]
+    bad = tmp_path / f"{case}.xml"
+    bad.write_text(text)
+    before = _snapshot(lib)
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib.load(bad)
+    out = str(err.value)
+    assert message in out
+    if line is not None:
+        assert f"{case}.xml:{line}: error:" in out
+    else:
+        assert f"{case}.xml:" in out
+    assert _snapshot(lib) == before
+    assert all("Traceback" not in p for p in out.splitlines())
+
+
+def test_entities_are_never_expanded(tmp_path: Path) -> None:
+    bad = tmp_path / "bomb.xml"
+    bad.write_text(CASES["entity_expansion"][0])
+    with pytest.raises(wb.WorkbenchError, match="refused, not expanded"):
+        wb.load(bad)
+
+
+def test_unresolved_reference_names_its_line_and_the_scopes_searched(tmp_path: Path) -> None:
+    f = tmp_path / "ref.xml"
+    f.write_text("""<library>
+  <clone id="a" prototype="skill">
+    <clone id="speed" prototype="float"/>
+    <member id="tasks">
+      <clone id="t" prototype="task">
+        <member id="coordinates" reference_id="axes"/>
+      </clone>
+    </member>
+  </clone>
+</library>
+""")
+    lib = wb.load(f)  # lazy: loading is fine
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["a"].tasks.t.coordinates.value  # noqa: B018
+    assert str(err.value) == (f"{wb.dsl.reader.display_path(f)}:6: error: reference 'axes' not "
+                              "found; searched: a.tasks.t, a.tasks, a, globals")
+    problems = lib.check()
+    assert [p.where for p in problems] == [f"{wb.dsl.reader.display_path(f)}:6"]
+
+
+def test_duplicate_top_level_names_both_places(lib: wb.Library, tmp_path: Path) -> None:
+    bad = tmp_path / "dup.xml"
+    bad.write_text(CASES["duplicate_top_level"][0])
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib.load(bad)
+    assert "good.xml:2" in str(err.value) and "dup.xml:2" in str(err.value)
+
+
+def test_several_problems_are_reported_together(tmp_path: Path) -> None:
+    f = tmp_path / "two.xml"
+    f.write_text("""<library>
+  <clone id="a" prototype="nope"/>
+  <clone id="b" prototype="float">abc</clone>
+</library>
+""")
+    with pytest.raises(wb.WorkbenchError) as err:
+        wb.load(f)
+    lines = str(err.value).splitlines()
+    assert len(lines) == 2
+    assert lines[0].endswith("unknown prototype 'nope'") and "two.xml:2" in lines[0]
+    assert "two.xml:3" in lines[1] and "'abc' is not a float" in lines[1]
+
+
+def test_workbench_check_prints_messages_without_traceback_and_exits_2(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.xml"
+    bad.write_text(CASES["abc_for_float"][0].replace("base_skill", "lin_motion")
+                   .replace('"speed"', '"offsets"'))
+    proc = subprocess.run([sys.executable, "-m", "workbench", "check", str(bad)],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert "Traceback" not in proc.stderr + proc.stdout
+    assert "bad.xml:3: error: <member id=\"offsets\">: 'abc' is not a float" in proc.stderr
+
+
+def test_python_edit_with_a_bad_value_changes_nothing(listings: wb.Library) -> None:
+    m = listings["my_lin_motion"]
+    before = m.offsets.value
+    with pytest.raises(wb.WorkbenchError, match="not a float"):
+        m.offsets = "abc"
+    assert m.offsets.value == before
+    with pytest.raises(wb.WorkbenchError):
+        listings.clone("x", "lin_motion", axes="z", offsets="abc")
+    assert "x" not in listings

@@ -1,0 +1,159 @@
+"""The command line (DESIGN §11): ``workbench check | show | export``.
+
+Every command loads the skill library (``skills/``) first — a given file that
+is part of it is not loaded twice — then (``check``, ``show``) the robot's
+descriptor, then the given files. Problems print as ``file:line: error:
+message``, one a line, never a traceback; bad input exits 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from . import SKILLS, robot_descriptor
+from .errors import WorkbenchError
+from .model import Library, Parameter
+from .model.values import is_basic
+
+
+def _library(files: list[str], robot: str | None) -> Library:
+    lib = Library()
+    extra: list[Path] = [SKILLS]
+    if robot is not None:
+        extra.append(robot_descriptor(robot))
+    lib.load(*extra, *files)
+    return lib
+
+
+def _default_skill(lib: Library, file: str) -> str:
+    ids = lib.ids(file)
+    if not ids:
+        raise WorkbenchError(f"{file} defines no top-level parameter")
+    return ids[-1]
+
+
+def _skill(lib: Library, file: str, skill: str | None) -> Parameter:
+    name = skill or _default_skill(lib, file)
+    if name not in lib:
+        raise WorkbenchError(f"unknown skill '{name}'{lib._did_you_mean(name)}", file)
+    return lib[name]
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    lib = _library(args.paths, args.robot)
+    problems = lib.check(strict=True)
+    if problems:
+        raise WorkbenchError.several(problems)
+    print(f"ok: {len(lib)} parameters from {len(lib.files)} files, all references resolved "
+          f"(robot {args.robot})")
+    return 0
+
+
+def _tree(view: Parameter) -> dict[str, Any]:
+    """The resolved tree of a parameter, with the provenance of every value."""
+    out: dict[str, Any] = {"path": view.path, "id": view.id}
+    try:
+        out["kind"] = view.kind
+        out["prototype"] = view.prototype
+        if view.is_reference:
+            out["reference"] = view.reference_id
+        expl = view.explain()
+        src = expl.source
+        out["where"] = view.where
+        if out["kind"] is not None and is_basic(out["kind"]):
+            out["value"] = view.value
+            if src is not None:
+                out["source"] = {"where": src.where, "prototype": src.prototype,
+                                 "path": src.path}
+        else:
+            res = view._resolved()
+            if res is not view:
+                out["target"] = res.path
+            else:
+                out["children"] = [_tree(c) for c in view]
+    except WorkbenchError as err:
+        out["error"] = str(err)
+    return out
+
+
+def _print_tree(node: dict[str, Any], indent: int = 0) -> None:
+    pad = "  " * indent
+    name = node["id"] if node["id"] is not None else node["path"].rsplit(".", 1)[-1]
+    if "error" in node:
+        print(f"{pad}{name}: <{node['error']}>")
+        return
+    ref = f" → {node['reference']}" if "reference" in node else ""
+    if "value" in node:
+        src = node.get("source")
+        where = f"{src['where']} ({src['prototype']})" if src else "undefined"
+        print(f"{pad}{name}{ref} = {node['value']!r}    # {where}")
+        return
+    proto = node.get("prototype")
+    tgt = f" = {node['target']}" if "target" in node else ""
+    print(f"{pad}{name}{ref}: {proto}{tgt}    # {node.get('where')}")
+    for child in node.get("children", []):
+        _print_tree(child, indent + 1)
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    lib = _library([args.file], args.robot)
+    view = _skill(lib, args.file, args.skill)
+    tree = _tree(view)
+    if args.json:
+        print(json.dumps(tree, indent=1))
+    else:
+        _print_tree(tree)
+    return 0
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    lib = _library([args.file], None)
+    view = _skill(lib, args.file, args.skill)
+    text = lib.export([str(view.id)])
+    if args.output:
+        Path(args.output).write_text(text)
+        print(f"wrote {view.id} to {args.output}", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="workbench", description="The skill workbench")
+    sub = p.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("check", help="load, resolve every reference, static checks")
+    c.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
+    c.add_argument("--robot", default="panda")
+    c.set_defaults(func=cmd_check)
+    s = sub.add_parser("show", help="the resolved parameter tree, with provenance")
+    s.add_argument("file", metavar="FILE.xml")
+    s.add_argument("--skill")
+    s.add_argument("--robot", default="panda")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_show)
+    e = sub.add_parser("export", help="write a parameter back as DSL (only what it states)")
+    e.add_argument("file", metavar="FILE.xml")
+    e.add_argument("--skill")
+    e.add_argument("-o", "--output", metavar="OUT.xml")
+    e.set_defaults(func=cmd_export)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except WorkbenchError as err:
+        for problem in err.problems:
+            print(str(problem), file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
