@@ -48,6 +48,7 @@ class Rig:
     tool: str
     target: str
     sensor: str
+    stand_ins: dict[str, tuple[str, pin.SE3]]  # temporary frames standing in for sites
 
     def random_q(self, rng: np.random.Generator) -> np.ndarray:
         m = self.tree.model
@@ -96,13 +97,18 @@ def _rig(robot: str) -> Rig:
     joints, base, ee, sensor = ROBOTS[robot]
     model, has_scene = _kinematic_model(robot)
     tree = FrameTree(model, joints)
+    stand_ins = {}
     if not has_scene:  # stand-ins for the tabletop's taught frames
         tool_body = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY,
                                       int(model.site_bodyid[_site(model, sensor)]))
-        tree.add_frame("grip_point", tool_body, pin.SE3(np.eye(3), np.array([0, 0, 0.1])))
-        tree.add_frame("component_1", "world",
-                       pin.SE3(pin.rpy.rpyToMatrix(np.pi, 0, 0.3), np.array([0.5, 0.1, 0.02])))
-    return Rig(robot, tree, base, ee, "grip_point", "component_1", sensor)
+        stand_ins = {
+            "grip_point": (tool_body, pin.SE3(np.eye(3), np.array([0, 0, 0.1]))),
+            "component_1": ("world", pin.SE3(pin.rpy.rpyToMatrix(np.pi, 0, 0.3),
+                                             np.array([0.5, 0.1, 0.02]))),
+        }
+        for name, (parent, pose) in stand_ins.items():
+            tree.add_frame(name, parent, pose)
+    return Rig(robot, tree, base, ee, "grip_point", "component_1", sensor, stand_ins)
 
 
 def _site(model: mujoco.MjModel, name: str) -> int:
@@ -222,14 +228,19 @@ def test_relative_jacobian_between_two_moving_frames_matches_finite_differences(
 def test_temporary_frame_moves_with_its_parent(rig, rng):
     offset = pin.SE3(pin.rpy.rpyToMatrix(0.1, 0.2, 0.3), np.array([0.01, -0.02, 0.05]))
     rig.tree.add_frame("probe", rig.ee, offset)
+    rig.tree.add_frame("probe_tip", "probe", offset)  # a temporary frame on a temporary one
     try:
         for _ in range(3):
             rig.tree.update(rig.random_q(rng))
             assert rig.tree.pose("probe").isApprox(rig.tree.pose(rig.ee) * offset, 1e-12)
             assert rig.tree.relative(rig.ee, "probe").isApprox(offset, 1e-12)
+            assert rig.tree.relative("probe", "probe_tip").isApprox(offset, 1e-12)
+        with pytest.raises(WorkbenchError, match="parent of 'probe_tip'"):
+            rig.tree.remove_frame("probe")
     finally:
+        rig.tree.remove_frame("probe_tip")
         rig.tree.remove_frame("probe")
-    assert "probe" not in rig.tree
+    assert "probe" not in rig.tree and "probe" not in rig.tree.names()
 
 
 def test_copy_frame_freezes_the_source_pose_relative_to_its_parent(rig, rng):
@@ -291,10 +302,10 @@ def _world_from(rig: Rig, data: mujoco.MjData, name: str) -> tuple[np.ndarray, n
     site = _site(model, name)
     if site >= 0:
         return data.site_xmat[site].reshape(3, 3), data.site_xpos[site]
-    frame = rig.tree._frames[name]
-    body = frame.body
+    parent, pose = rig.stand_ins[name]
+    body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, parent)
     rotation = data.xmat[body].reshape(3, 3)
-    return rotation @ frame.rotation, data.xpos[body] + rotation @ frame.translation
+    return rotation @ pose.rotation, data.xpos[body] + rotation @ pose.translation
 
 
 @pytest.mark.parametrize("chain", [CartesianChain, CylindricalChain, SphericalChain])
