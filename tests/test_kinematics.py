@@ -367,12 +367,21 @@ def test_rpy_rate_map_is_exact_away_from_the_singularity_and_bounded_near_it():
         assert np.abs(rpy_rate_map(rpy)).max() < 2 / COS_PITCH_DAMPED
 
 
+def test_robot_chain_declared_feature_adds_no_coordinates_to_a_cartesian_loop(rig):
+    loop = KinematicLoop(
+        rig.tree,
+        robot_chains=[JointChain(rig.base, rig.ee, "feature"), CartesianChain(rig.ee, rig.tool)],
+        feature_chains=[CartesianChain(rig.base, rig.target),
+                        CartesianChain(rig.target, rig.tool, "feature")])
+    assert loop.coordinates == CartesianChain.coordinates
+
+
 def test_joint_chain_as_feature_chain_gives_joint_coordinates(rig, rng):
     joints = rig.tree.joints[1:3]
     loop = KinematicLoop(
         rig.tree,
-        robot_chains=[JointChain(rig.base, rig.ee, "feature", joints=joints)],
-        feature_chains=[CartesianChain(rig.base, rig.ee, "object")])
+        robot_chains=[JointChain(rig.base, rig.ee, "feature")],
+        feature_chains=[JointChain(rig.base, rig.ee, "feature", joints=joints)])
     q = rig.random_q(rng)
     rig.tree.update(q)
     state = loop.evaluate()

@@ -12,8 +12,13 @@ intermediate frames that exist nowhere but in the loop is not supported: give
 such frames to the tree as temporary frames.)
 
 `evaluate` (after `FrameTree.update(q)`) concatenates the coordinates of the
-loop's ``feature`` chains, robot chains first, in order; a name that occurs
-in two chains is qualified with the chain's label (``ch_feature.x``).
+``feature`` chains among the loop's *feature chains*, in order; a name that
+occurs in two chains is qualified with the chain's label (``ch_feature.x``).
+The robot chains' coordinate type does not add coordinates: they carry the
+joint coordinates q that chi is differentiated by (``robot.chain`` is declared
+``feature`` in skills/core/robot.xml so that a joint-space skill can list it
+among its feature chains as well: robot_chains ``[robot.chain]``,
+feature_chains ``[robot.chain]`` gives chi = q).
 
 Wrench convention. `wrench` returns the sensor's reading expressed at the
 *feature frame*: origin at the tool (the tip of the last feature pose chain),
@@ -69,7 +74,7 @@ class KinematicLoop:
         self._check_connected()
         self._parts: list[tuple[Chain, slice, object]] = []
         names: list[str] = []
-        for chain in self.robot_chains + self.feature_chains:
+        for chain in self.feature_chains:
             if not chain.is_feature:
                 continue
             if isinstance(chain, PoseChain):
