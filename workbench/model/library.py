@@ -63,6 +63,9 @@ class Library:
             raise WorkbenchError(f"unknown parameter '{name}'{self._did_you_mean(name)}")
         return view
 
+    def __setitem__(self, name: str, new: Any) -> None:
+        self[name].value = new
+
     def __contains__(self, name: object) -> bool:
         return isinstance(name, str) and name in self._globals
 
@@ -259,18 +262,23 @@ class Library:
         if kind is None or not is_basic(kind):
             raise WorkbenchError(
                 f"'{view.path}' is a {kind} parameter: assign to its members instead")
-        native = coerce_for(view, kind, new)
-        self._check_restrictions(view, native)
+        where = _caller()
+        try:
+            native = coerce_for(view, kind, new)
+            self._check_restrictions(view, native)
+        except WorkbenchError as err:
+            raise WorkbenchError(err.message, where) from None
         with self.edit():
             node = self._own_node(view)
-            old = (node.has_value, node.text, node.from_python, node.ref, node._parsed)
+            old = (node.has_value, node.text, node.from_python, node.ref, node._parsed, node.where)
 
             def do() -> None:
                 node.has_value, node.text, node.from_python, node.ref = True, native, True, None
-                node._parsed = None
+                node._parsed, node.where = (kind, native), where
 
             def undo() -> None:
-                node.has_value, node.text, node.from_python, node.ref, node._parsed = old
+                (node.has_value, node.text, node.from_python, node.ref, node._parsed,
+                 node.where) = old
 
             self._apply(do, undo)
 
@@ -368,8 +376,21 @@ def _caller() -> str:
     if frame is None:
         return "<python>"
     name = frame.f_code.co_filename
+    cell = _notebook_cell(name)
+    if cell is not None:
+        return f"{cell}:{frame.f_lineno}"
     try:
         name = os.path.relpath(name)
     except ValueError:
         pass
     return f"{name}:{frame.f_lineno}"
+
+
+def _notebook_cell(filename: str) -> str | None:
+    """``In[5]`` for code of an IPython cell (its compiled file name is a temp file)."""
+    ipython = sys.modules.get("IPython")
+    if ipython is None:
+        return None
+    shell = ipython.get_ipython()
+    number = getattr(getattr(shell, "compile", None), "_filename_map", {}).get(filename)
+    return f"In[{number}]" if number is not None else None
