@@ -9,6 +9,7 @@ force/torque sensor reads.
 from __future__ import annotations
 
 import importlib.util
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -454,19 +455,26 @@ def test_synthetic_wrench_is_expressed_at_the_tool_in_target_axes(rig, rng):
         assert np.allclose(loop.wrench(rig.sensor, reading), expected, atol=1e-12)
 
 
+def _plant_spec(robot: str) -> tuple[mujoco.MjSpec, str]:
+    """The simulated plant's spec (the sim layer's, else the bare robot) and its tool body."""
+    if importlib.util.find_spec("workbench.sim.scene") is not None:
+        from workbench.sim.scene import plant_spec, robot_info
+
+        return plant_spec(robot, "tabletop"), robot_info(robot).tool_body
+    spec = mujoco.MjSpec.from_file(str(ROOT / "robots" / robot / f"{robot}.xml"))
+    return spec, f"{robot}_hand"
+
+
 @pytest.fixture(scope="module")
 def plant_rig(rig) -> tuple[Rig, mujoco.MjModel, int]:
     """The robot as a plant with a 2 kg load hanging below the tool (off-centre)."""
-    spec = mujoco.MjSpec.from_file(str(ROOT / "robots" / rig.name / f"{rig.name}.xml"))
-    tool_body = mujoco.mj_id2name(rig.tree.model, mujoco.mjtObj.mjOBJ_BODY,
-                                  int(rig.tree.model.site_bodyid[_site(rig.tree.model,
-                                                                        rig.sensor)]))
-    for body in spec.bodies:
-        body.gravcomp = 0.0
+    spec, tool_body = _plant_spec(rig.name)
     load = spec.body(tool_body).add_body(name="load", pos=[0.03, -0.02, 0.15])
     load.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.02, 0, 0], mass=2.0,
                   contype=0, conaffinity=0)
-    plant = spec.compile()
+    with warnings.catch_warnings():  # the composer's attach warns about an empty prefix
+        warnings.simplefilter("ignore", UserWarning)
+        plant = spec.compile()
     return rig, plant, mujoco.mj_name2id(plant, mujoco.mjtObj.mjOBJ_BODY, "load")
 
 
@@ -479,9 +487,17 @@ def _plant_data(plant: mujoco.MjModel, joints: tuple[str, ...], q: np.ndarray
 
 
 def _static_reading(data: mujoco.MjData) -> np.ndarray:
-    """What the F/T sensor reads with the robot held still (zero acceleration)."""
+    """What the F/T sensor reads with the robot held still (zero acceleration).
+
+    Contacts are off: a random configuration may put the arm through the table.
+    """
     plant = data.model
-    mujoco.mj_forward(plant, data)
+    flags = plant.opt.disableflags
+    plant.opt.disableflags = flags | mujoco.mjtDisableBit.mjDSBL_CONTACT
+    try:
+        mujoco.mj_forward(plant, data)
+    finally:
+        plant.opt.disableflags = flags
     data.qacc[:] = 0.0
     mujoco.mj_rnePostConstraint(plant, data)
     mujoco.mj_sensorAcc(plant, data)
@@ -532,3 +548,24 @@ def test_offset_push_on_the_tool_reads_at_the_feature_frame(plant_rig, rng):
             assert np.allclose(loop.wrench(rig.sensor, reading), expected, atol=1e-9)
     finally:
         plant.opt.gravity[:] = gravity
+
+
+def test_stepped_plant_holding_a_mass_reads_its_weight_at_the_feature_frame(plant_rig):
+    """The sensor as the simulation delivers it: servos hold the arm at home under load."""
+    rig, plant, _ = plant_rig
+    loop = rig.loop()
+    data = mujoco.MjData(plant)
+    mujoco.mj_resetDataKeyframe(plant, data, 0)
+    for _ in range(1000):  # 2 s: the servos settle under the load
+        mujoco.mj_step(plant, data)
+    q = np.array([data.joint(j).qpos[0] for j in rig.tree.joints])
+    rig.tree.update(q)
+    reading = np.concatenate([data.sensor("ft_force").data, data.sensor("ft_torque").data])
+    child = int(plant.site_bodyid[_site(plant, rig.sensor)])
+    support = -plant.body_subtreemass[child] * plant.opt.gravity
+    rotation_t, _ = rig.tree.world(rig.target)
+    _, origin_g = rig.tree.world(rig.tool)
+    expected = np.concatenate([rotation_t.T @ support,
+                               rotation_t.T @ np.cross(data.subtree_com[child] - origin_g,
+                                                       support)])
+    assert np.allclose(loop.wrench(rig.sensor, reading), expected, atol=1e-3)
