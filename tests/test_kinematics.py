@@ -270,6 +270,12 @@ def test_unknown_frame_names_raise_with_close_matches(rig):
         rig.tree.remove_frame(rig.ee)
 
 
+def test_a_body_is_also_reached_with_the_body_prefix(rig):
+    # a taught-frame site may share its name with a workpiece body: the name means the site
+    assert rig.tree.pose(f"body:{rig.base}").isApprox(rig.tree.pose(rig.base), 0.0)
+    assert f"body:{rig.base}" not in rig.tree.names()
+
+
 def test_unknown_arm_joint_raises_with_close_matches(rig):
     wrong = rig.tree.joints[0][:-1] + "l"
     with pytest.raises(WorkbenchError, match="unknown joint"):
