@@ -334,7 +334,8 @@ def plant_spec(robot: str, scene: str,
     perturb = dict(perturb or {})
     for body in perturb:
         if body not in sinfo.bodies:
-            raise _unknown(f"body of scene '{scene}'", body, list(sinfo.bodies))
+            raise WorkbenchError(f"unknown body '{body}' in scene '{scene}'; "
+                                 f"available: {', '.join(sinfo.bodies)}")
     offsets = {b: np.asarray(d, dtype=float).reshape(3) for b, d in perturb.items()}
 
     spec = mujoco.MjSpec.from_file(str(scene_path(scene)))
