@@ -70,7 +70,7 @@
     <geom name="fixture_wall_py" class="scene" type="box" pos="0.4 0.315 0.044" size="0.005 0.01 0.036"/>
     <geom name="fixture_wall_ny" class="scene" type="box" pos="0.4 0.285 0.044" size="0.005 0.01 0.036"/>
     <site name="screwdriver_fixture" class="scene" pos="0.4 0.3 0.01"/>
-    <site name="screwdriver_grip" class="scene" pos="0.4 0.3 0.095"/>
+    <site name="screwdriver_grip" class="scene" pos="0.4 0.3 0.11"/>
 
     <body name="screwdriver" pos="0.5 0 0.165" childclass="scene">
       <freejoint name="screwdriver"/>
