@@ -1,0 +1,30 @@
+"""Proportional position control (prototype ``position_controller``).
+
+``v = clip(gain * e, -max_velocity, max_velocity)`` per coordinate, with
+``e = desired - actual``. Closed through an exact velocity interface this is
+first-order: ``e(t) = e0 exp(-gain t)`` while unsaturated (sampled at dt:
+``e_n = e0 (1 - gain dt)^n``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from workbench.control.controllers import Controller, non_negative, positive
+
+
+class PositionController(Controller):
+    """``v = clip(gain * error, max_velocity)``."""
+
+    parameters = ("gain", "max_velocity")
+
+    def __init__(self, gain: float | None = 5.0, max_velocity: float | None = 0.25) -> None:
+        self.gain = non_negative("gain", gain, 5.0)
+        self.max_velocity = positive("max_velocity", max_velocity, 0.25)
+
+    def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
+        np.multiply(error, self.gain, out=out)
+        np.clip(out, -self.max_velocity, self.max_velocity, out=out)
+
+    def __repr__(self) -> str:
+        return f"PositionController(gain={self.gain}, max_velocity={self.max_velocity})"

@@ -1,0 +1,183 @@
+"""Strict-priority (lexicographic) least squares under hard joint bounds.
+
+The problem, for levels k = 1..p of rows ``J_k q̇ = v_k`` and bounds
+``lower <= q̇ <= upper``::
+
+    level 0:   lower <= q̇ <= upper                       (hard, above everything)
+    level k:   min ||J_k q̇ - v_k||²  over the minimizers of levels 0..k-1
+    last:      min ||q̇||²            over the minimizers of all levels
+
+so a lower level never changes what a higher one achieves (``J_high q̇`` is
+the same with or without it), and freedom no level uses stays still.
+
+Two exact ways, same answer (to the solver's tolerance, ~1e-10):
+
+- ``"hierarchical"`` (default): one call of DAQP's hierarchical mode: the
+  bounds as simple bounds, the rows of each level as two-sided constraints
+  ``v_k <= J_k q̇ <= v_k`` with a break point after each level (DAQP relaxes
+  them level by level, lexicographically), ``H = I`` and ``f = 0`` for the
+  last level (in daqp 0.11 ``H=None`` fails with exit flag -8).
+- ``"sequential"``: a cascade of QPs in the null space of the levels above:
+  ``q̇ = x + N z``, one DAQP solve per level with the bounds as general
+  constraints ``lower - x <= N z <= upper - x`` (``H = MᵀM + 1e-10 I``,
+  ``M = J_k N``), then ``N <- N null(M)``; the last level minimizes
+  ``||x + N z||²``. The parametrization keeps every higher level's
+  ``J q̇`` fixed exactly, whatever bounds are active.
+
+`benchmarks/bench_control.py` times both; the hierarchical one is faster
+(one solve instead of p + 1, no Python between levels) and is the default.
+
+Every cycle the solver also reports each level (`LevelReport`): its rows, the
+rank it adds in the null space of the levels above (one small SVD per level),
+its residual ``||J_k q̇ - v_k||``, and whether it was sacrificed (residual
+above ``tolerance * (1 + ||v_k||)``): ``reason="priority"`` when it lost rank
+to the levels above (or is singular), ``"limits"`` when it kept its rank but
+active joint bounds stopped it.
+
+On failure (a DAQP exit flag < 0, or a non-finite result) `solve` returns
+zero velocity -- inside the bounds whenever q is inside its limits -- and
+``ok=False``; it never returns NaN. The result is clipped to the bounds
+(DAQP's primal tolerance is 1e-6 in absolute terms).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import daqp
+import numpy as np
+
+METHODS = ("hierarchical", "sequential")
+_EPS = 1e-10  # regularization of a sequential level's Hessian
+_RANK_TOL = 1e-9  # singular values below this (times the largest, at least 1) are zero
+
+
+@dataclass(slots=True)
+class LevelReport:
+    """One priority level after a solve (for the trace and the viewer)."""
+
+    level: int
+    """1 = highest task priority (0 is the joint limits, not reported)."""
+    tasks: tuple[str, ...]
+    rows: int
+    rank: int
+    """Rank this level adds in the null space of the levels above."""
+    residual: float
+    """``||J q̇ - v||`` of the level's rows (m/s, rad/s, mixed)."""
+    sacrificed: bool
+    reason: str | None = None
+    """``"priority"``, ``"limits"`` or None (see module doc)."""
+
+
+class PrioritySolver:
+    """Solves the strict hierarchy for `n` joint velocities."""
+
+    def __init__(self, n: int, method: str = "hierarchical", tolerance: float = 1e-6) -> None:
+        if method not in METHODS:
+            raise ValueError(f"method must be one of {', '.join(METHODS)}, not {method!r}")
+        self.n = n
+        self.method = method
+        self.tolerance = tolerance
+        self._eye = np.eye(n)
+        self._zeros = np.zeros(n)
+        self._structure: tuple[int, ...] | None = None
+        self._break_points = np.zeros(0, dtype=np.int32)
+        self._sense = np.zeros(0, dtype=np.int32)
+        self.last_status = 0
+
+    def _prepare(self, rows: tuple[int, ...]) -> None:
+        if rows == self._structure:
+            return
+        self._structure = rows
+        points = np.cumsum((self.n, *[r for r in rows if r]))
+        self._break_points = points.astype(np.int32)
+        self._sense = np.zeros(int(points[-1]), dtype=np.int32)
+
+    def solve(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+              lower: np.ndarray, upper: np.ndarray, names: Sequence[tuple[str, ...]] = (),
+              report: bool = True) -> tuple[np.ndarray, bool, int, list[LevelReport]]:
+        """q̇ for the levels (highest first) under ``lower <= q̇ <= upper``.
+
+        Returns:
+            ``(qdot, ok, status, reports)``: status is DAQP's exit flag (of the
+            first failing solve, for the sequential method).
+        """
+        rows = tuple(j.shape[0] for j in jacobians)
+        if sum(rows) == 0:
+            x = np.clip(self._zeros, lower, upper)
+            return x, True, 1, self._report(jacobians, velocities, x, names) if report else []
+        if self.method == "hierarchical":
+            x, status = self._hierarchical(jacobians, velocities, lower, upper, rows)
+        else:
+            x, status = self._sequential(jacobians, velocities, lower, upper)
+        self.last_status = status
+        if status < 0 or not np.all(np.isfinite(x)):
+            return np.zeros(self.n), False, status if status < 0 else -100, []
+        np.clip(x, lower, upper, out=x)
+        return x, True, status, self._report(jacobians, velocities, x, names) if report else []
+
+    # -- the two methods -------------------------------------------------------
+
+    def _hierarchical(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+                      lower: np.ndarray, upper: np.ndarray, rows: tuple[int, ...]
+                      ) -> tuple[np.ndarray, int]:
+        self._prepare(rows)
+        A = np.concatenate(jacobians)
+        v = np.concatenate(velocities)
+        bu = np.concatenate((upper, v))
+        bl = np.concatenate((lower, v))
+        x, _, status, _ = daqp.solve(self._eye, self._zeros, A, bu, bl, self._sense,
+                                     self._break_points)
+        return np.asarray(x, dtype=float), int(status)
+
+    def _sequential(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+                    lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, int]:
+        x = np.zeros(self.n)
+        basis = self._eye
+        status = 1
+        for J, v in zip(jacobians, velocities, strict=True):
+            r = basis.shape[1]
+            if J.shape[0] == 0 or r == 0:
+                continue
+            M = J @ basis
+            H = M.T @ M
+            H.flat[:: r + 1] += _EPS
+            f = -(M.T @ (v - J @ x))
+            z, _, flag, _ = daqp.solve(H, f, basis, upper - x, lower - x)
+            if flag < 0:
+                return x, int(flag)
+            x = x + basis @ z
+            _, s, vt = np.linalg.svd(M)
+            rank = int(np.sum(s > _RANK_TOL * max(1.0, s[0] if s.size else 0.0)))
+            basis = basis @ vt[rank:].T
+        r = basis.shape[1]
+        if r:
+            z, _, flag, _ = daqp.solve(np.eye(r), basis.T @ x, basis, upper - x, lower - x)
+            if flag < 0:
+                return x, int(flag)
+            x = x + basis @ z
+        return x, status
+
+    # -- introspection ---------------------------------------------------------
+
+    def _report(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+                x: np.ndarray, names: Sequence[tuple[str, ...]]) -> list[LevelReport]:
+        reports = []
+        basis = self._eye
+        for i, (J, v) in enumerate(zip(jacobians, velocities, strict=True)):
+            k = J.shape[0]
+            rank = 0
+            if k and basis.shape[1]:
+                M = J @ basis
+                _, s, vt = np.linalg.svd(M)
+                rank = int(np.sum(s > _RANK_TOL * max(1.0, s[0])))
+                basis = basis @ vt[rank:].T
+            residual = float(np.linalg.norm(J @ x - v)) if k else 0.0
+            sacrificed = residual > self.tolerance * (1.0 + float(np.linalg.norm(v)))
+            reason = None
+            if sacrificed:
+                reason = "priority" if rank < k else "limits"
+            reports.append(LevelReport(i + 1, names[i] if i < len(names) else (), k, rank,
+                                       residual, sacrificed, reason))
+        return reports

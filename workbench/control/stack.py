@@ -1,0 +1,187 @@
+"""The priority stack: one control cycle from q (and the wrench) to q̇.
+
+This is the entry the coordination layer calls once per cycle::
+
+    stack = Stack.from_robot(lib["robot"], tree)           # once
+    result = stack.solve(levels, dt, q=q, wrench=reading)  # every cycle
+    robot.command(result.qdot)                              # zeros if not result.ok
+    if not result.ok: raise the event "error"
+
+- `levels` -- ``list[list[Task]]``, highest priority first (DESIGN §6:
+  depth-first order of the sub-skills of a concurrency, then order within a
+  skill). Tasks of one level are solved together (weighted equally).
+- `q` -- the measured arm joint positions; `tree.update(q)` is done here
+  (pass None if the caller already updated the tree this cycle).
+- `wrench` -- the F/T sensor's reading ``[force; torque]`` in the sensor
+  frame (``robot.sensor.site``), tared; each force-controlled task gets it
+  expressed at its own loop's feature frame (`KinematicLoop.wrench`).
+
+`solve` evaluates every loop once (tasks sharing a loop share the
+evaluation), updates the tasks (rows, desired velocities, ``errors``), and
+solves the strict hierarchy (`workbench.control.solver`):
+joint position limits (``q + q̇ dt`` stays within ``limit_gain`` of the
+distance to each limit, as mink's `ConfigurationLimit`) and velocity limits
+are hard bounds above all levels; below the last level the remaining freedom
+takes the minimal-norm q̇ (add a `JointTask.posture` as the last level for a
+posture instead). The result carries the per-level report (`LevelReport`)
+for the trace and the viewer.
+
+It never raises in the loop for numerical reasons and never returns NaN:
+a failed solve gives ``qdot = 0``, ``ok = False`` and a ``status`` text.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from workbench.control.solver import LevelReport, PrioritySolver
+from workbench.control.task import Task
+from workbench.errors import WorkbenchError
+from workbench.kinematics.frames import FrameTree
+
+
+@dataclass(slots=True)
+class SolveResult:
+    """What one cycle commands, and why."""
+
+    qdot: np.ndarray
+    """Arm joint velocities (rad/s), order of the tree's joints; zeros when not ok."""
+    ok: bool
+    status: str
+    """``"optimal"``, or what failed (the coordination layer raises ``error``)."""
+    levels: list[LevelReport] = field(default_factory=list)
+    """Per task level, highest first (see `LevelReport`)."""
+
+
+class Stack:
+    """Joint limits, prioritized task levels, and a minimal-norm lowest level.
+
+    Args:
+        tree: the controller's frame tree (its joints are the q̇ components).
+        lower, upper: joint position limits (rad), one per arm joint.
+        velocity_limit: joint velocity bounds (rad/s), one per arm joint.
+        sensor_frame: the F/T sensor's frame, for force-controlled tasks.
+        method: ``"hierarchical"`` (DAQP's hierarchical mode) or
+            ``"sequential"`` (a cascade of QPs); see `workbench.control.solver`.
+        limit_gain: the fraction in (0, 1] of the distance to a position
+            limit one cycle may cover (mink's `ConfigurationLimit` gain).
+        report: compute the per-level report (rank needs one SVD per level).
+    """
+
+    def __init__(self, tree: FrameTree, lower: Sequence[float], upper: Sequence[float],
+                 velocity_limit: Sequence[float], *, sensor_frame: str | None = None,
+                 method: str = "hierarchical", limit_gain: float = 0.95,
+                 tolerance: float = 1e-6, report: bool = True) -> None:
+        n = tree.n_joints
+        self.tree = tree
+        self.lower = _vector("position_lower", lower, n)
+        self.upper = _vector("position_upper", upper, n)
+        self.velocity_limit = _vector("velocity_limit", velocity_limit, n)
+        if np.any(self.lower > self.upper) or np.any(self.velocity_limit < 0):
+            raise WorkbenchError("joint limits: lower above upper, or a negative velocity limit")
+        if not 0.0 < limit_gain <= 1.0:
+            raise WorkbenchError(f"limit_gain must be in (0, 1], not {limit_gain}")
+        self.limit_gain = limit_gain
+        self.sensor_frame = sensor_frame
+        self.solver = PrioritySolver(n, method, tolerance)
+        self.report = report
+        self._qpos = tree.data.qpos
+        self._qpos_index = tree._qpos_index
+        self.bounds = (np.zeros(n), np.zeros(n))
+        """The q̇ bounds of the last solve (lower, upper)."""
+
+    @classmethod
+    def from_robot(cls, robot: Any, tree: FrameTree, **options: Any) -> Stack:
+        """A stack with the limits and F/T sensor of a robot descriptor (``lib["robot"]``)."""
+        def values(key: str) -> list[float]:
+            value = robot[key].value if key in robot else None
+            if value is None:
+                raise WorkbenchError(f"robot descriptor: '{key}' is undefined", robot.where)
+            return value
+        sensor = None
+        if "sensor" in robot and "site" in robot["sensor"]:
+            sensor = robot["sensor"]["site"].value
+        options.setdefault("sensor_frame", sensor)
+        return cls(tree, values("position_lower"), values("position_upper"),
+                   values("velocity_limit"), **options)
+
+    @property
+    def method(self) -> str:
+        return self.solver.method
+
+    @method.setter
+    def method(self, name: str) -> None:
+        self.solver = PrioritySolver(self.tree.n_joints, name, self.solver.tolerance)
+
+    def velocity_bounds(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """q̇ bounds at the tree's configuration: velocity and position limits."""
+        q = self._qpos[self._qpos_index]
+        lo, hi = self.bounds
+        gain = self.limit_gain / dt
+        np.multiply(self.lower - q, gain, out=lo)
+        np.multiply(self.upper - q, gain, out=hi)
+        np.maximum(lo, -self.velocity_limit, out=lo)
+        np.minimum(hi, self.velocity_limit, out=hi)
+        # outside a limit: head back, at most at full speed
+        np.maximum(hi, -self.velocity_limit, out=hi)
+        np.minimum(lo, hi, out=lo)
+        return lo, hi
+
+    def update(self, levels: Sequence[Sequence[Task]], dt: float,
+               wrench: np.ndarray | None = None) -> None:
+        """Evaluate each loop once and update every task (the tree is already posed)."""
+        states: dict[int, Any] = {}
+        wrenches: dict[int, np.ndarray] = {}
+        for level in levels:
+            for task in level:
+                key = id(task.loop)
+                state = states.get(key)
+                if state is None:
+                    state = states[key] = task.loop.evaluate()
+                feature_wrench = None
+                if task.needs_wrench:
+                    feature_wrench = wrenches.get(key)
+                    if feature_wrench is None:
+                        feature_wrench = wrenches[key] = self._wrench_at(task, wrench)
+                task.update(state, dt, feature_wrench)
+
+    def _wrench_at(self, task: Task, wrench: np.ndarray | None) -> np.ndarray:
+        if wrench is None or self.sensor_frame is None:
+            raise WorkbenchError(f"task '{task.name}' is force controlled: pass the sensor's "
+                                 "wrench (and give the stack the sensor frame)", task.where)
+        return task.loop.wrench(self.sensor_frame, wrench)
+
+    def solve(self, levels: Sequence[Sequence[Task]], dt: float, q: np.ndarray | None = None,
+              wrench: np.ndarray | None = None, *, update: bool = True) -> SolveResult:
+        """One control cycle (see module doc). `update=False` uses the tasks' last rows."""
+        if q is not None:
+            self.tree.update(q)
+        if update:
+            self.update(levels, dt, wrench)
+        jacobians = []
+        velocities = []
+        names = []
+        for level in levels:
+            if len(level) == 1:
+                jacobians.append(level[0].jacobian)
+                velocities.append(level[0].velocity)
+            else:
+                jacobians.append(np.concatenate([t.jacobian for t in level]))
+                velocities.append(np.concatenate([t.velocity for t in level]))
+            names.append(tuple(t.name for t in level))
+        lower, upper = self.velocity_bounds(dt)
+        qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
+                                                      names, self.report)
+        text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
+        return SolveResult(qdot, ok, text, reports)
+
+
+def _vector(name: str, values: Sequence[float], n: int) -> np.ndarray:
+    array = np.asarray(values, dtype=float)
+    if array.shape != (n,):
+        raise WorkbenchError(f"joint limits: '{name}' has {array.size} values for {n} joints")
+    return array
