@@ -1,0 +1,144 @@
+"""Scripted peripherals: simulated devices wired to the robot's digital IO.
+
+A peripheral stands for hardware around the robot (a screwdriver's
+controller, a conveyor, a PLC): it watches the robot's outputs and the plant
+and raises inputs, as the real device would. Protocol
+(`workbench.robot.mujoco_robot.Peripheral`): ``update(robot, time)`` at the end
+of every control cycle, optional ``reset(robot)`` on attach and on reset.
+Peripherals may read the plant (``robot.truth_pose``): they are part of the
+simulated world, not of the controller.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from workbench.robot.mujoco_robot import MujocoRobot
+
+_EPS = 1e-9
+
+
+def _rot(quat: np.ndarray) -> np.ndarray:
+    w, x, y, z = quat
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+class Screwdriver:
+    """A screwdriver controller: while output `output` is on and the tool tip has
+    stayed within tolerance of one of the `targets` for `tighten_time` seconds,
+    input `input` is raised; it stays up until the output goes off.
+
+    Tolerance, in the target frame (z along the screw axis): the tip's offset
+    across the axis ≤ `lateral_tol`, along it |dz| ≤ `axial_tol`, and (unless
+    `angle_tol` is None) the angle between the tool's z and the target's z ≤
+    `angle_tol` rad. Leaving the tolerance before the time is up restarts the
+    count.
+
+    `tool` is a site or body of the plant. The default, body ``screwdriver``
+    (origin at its bit tip, z up the shaft as ``grip_point``'s), is the
+    physical bit: a screw is only driven by a screwdriver that is really there,
+    so a perturbed grasp or a dropped screwdriver does not tighten at the
+    taught place. Give ``tool="grip_point"`` to check the taught tool frame.
+
+    `tightened` lists the targets driven since reset, in order.
+    """
+
+    def __init__(self, output: str = "screwdriver_on", input: str = "screw_tight",
+                 tool: str = "screwdriver",
+                 targets: Sequence[str] = ("screw_1", "screw_2", "screw_3"),
+                 lateral_tol: float = 0.002, axial_tol: float = 0.003,
+                 angle_tol: float | None = 0.1, tighten_time: float = 0.5) -> None:
+        self.output, self.input, self.tool = output, input, tool
+        self.targets = tuple(targets)
+        self.lateral_tol, self.axial_tol = float(lateral_tol), float(axial_tol)
+        self.angle_tol = None if angle_tol is None else float(angle_tol)
+        self.tighten_time = float(tighten_time)
+        self.tightened: list[str] = []
+        self._clear()
+
+    def _clear(self) -> None:
+        self._target: str | None = None
+        self._since = 0.0
+        self._last: float | None = None
+
+    def reset(self, robot: MujocoRobot) -> None:
+        robot.set_input(self.input, False)
+        self.tightened = []
+        self._clear()
+
+    def at_target(self, robot: MujocoRobot) -> str | None:
+        """The target the tool tip is within tolerance of, or None."""
+        pos, quat = robot.truth_pose(self.tool)
+        axis = _rot(quat)[:, 2]
+        for name in self.targets:
+            tpos, tquat = robot.truth_pose(name)
+            r = _rot(tquat)
+            d = r.T @ (pos - tpos)
+            if np.hypot(d[0], d[1]) > self.lateral_tol + _EPS or abs(d[2]) > self.axial_tol + _EPS:
+                continue
+            if self.angle_tol is not None:
+                angle = np.arccos(np.clip(axis @ r[:, 2], -1.0, 1.0))
+                if angle > self.angle_tol:
+                    continue
+            return name
+        return None
+
+    def update(self, robot: MujocoRobot, time: float) -> None:
+        on = robot.outputs().get(self.output, False)
+        inputs_up = robot.read_input(self.input)
+        if not on:
+            if inputs_up:
+                robot.set_input(self.input, False)
+            self._clear()
+            return
+        if inputs_up:
+            return
+        target = self.at_target(robot)
+        if target is None:
+            self._clear()
+            return
+        if target != self._target:
+            self._target, self._since = target, time
+            return
+        if time - self._since >= self.tighten_time - _EPS:
+            robot.set_input(self.input, True)
+            if target not in self.tightened:
+                self.tightened.append(target)
+
+
+class DelayedInput:
+    """Input `input` rises `delay` s after output `output` rises (and stays on),
+    and falls `fall_delay` s after it falls — a device acknowledging a command
+    (a clamp closing, a feeder presenting a part)."""
+
+    def __init__(self, output: str, input: str, delay: float,
+                 fall_delay: float = 0.0) -> None:
+        self.output, self.input = output, input
+        self.delay, self.fall_delay = float(delay), float(fall_delay)
+
+    def reset(self, robot: MujocoRobot) -> None:
+        robot.set_input(self.input, False)
+
+    def update(self, robot: MujocoRobot, time: float) -> None:
+        on = robot.outputs().get(self.output, False)
+        since = robot.output_since(self.output)
+        if since is None:
+            return
+        wait = self.delay if on else self.fall_delay
+        if time - since >= wait - _EPS and robot.read_input(self.input) != on:
+            robot.set_input(self.input, on)
+
+
+def default_peripherals(scene: str) -> list:
+    """The devices a scene comes with: the screwdriving scene's `Screwdriver`."""
+    if scene == "screwdriving":
+        return [Screwdriver()]
+    return []
