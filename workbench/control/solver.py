@@ -34,7 +34,7 @@ above ``tolerance * (1 + ||v_k||)``): ``reason="priority"`` when it lost rank
 to the levels above (or is singular), ``"limits"`` when it kept its rank but
 active joint bounds stopped it.
 
-On failure (a DAQP exit flag < 0, or a non-finite result) `solve` returns
+On failure (a DAQP exit flag < 0, a non-finite row or result: status -100) `solve` returns
 zero velocity -- inside the bounds whenever q is inside its limits -- and
 ``ok=False``; it never returns NaN. The result is clipped to the bounds
 (DAQP's primal tolerance is 1e-6 in absolute terms).
@@ -51,6 +51,7 @@ import numpy as np
 METHODS = ("hierarchical", "sequential")
 _EPS = 1e-10  # regularization of a sequential level's Hessian
 _RANK_TOL = 1e-9  # singular values below this (times the largest, at least 1) are zero
+_SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals of ~1e-7
 
 
 @dataclass(slots=True)
@@ -125,10 +126,12 @@ class PrioritySolver:
         self._prepare(rows)
         A = np.concatenate(jacobians)
         v = np.concatenate(velocities)
+        if not (np.isfinite(A).all() and np.isfinite(v).all()):
+            return np.zeros(self.n), -100
         bu = np.concatenate((upper, v))
         bl = np.concatenate((lower, v))
         x, _, status, _ = daqp.solve(self._eye, self._zeros, A, bu, bl, self._sense,
-                                     self._break_points)
+                                     self._break_points, **_SETTINGS)
         return np.asarray(x, dtype=float), int(status)
 
     def _sequential(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
@@ -137,6 +140,8 @@ class PrioritySolver:
         basis = self._eye
         status = 1
         for J, v in zip(jacobians, velocities, strict=True):
+            if not (np.isfinite(J).all() and np.isfinite(v).all()):
+                return x, -100
             r = basis.shape[1]
             if J.shape[0] == 0 or r == 0:
                 continue
@@ -144,7 +149,7 @@ class PrioritySolver:
             H = M.T @ M
             H.flat[:: r + 1] += _EPS
             f = -(M.T @ (v - J @ x))
-            z, _, flag, _ = daqp.solve(H, f, basis, upper - x, lower - x)
+            z, _, flag, _ = daqp.solve(H, f, basis, upper - x, lower - x, **_SETTINGS)
             if flag < 0:
                 return x, int(flag)
             x = x + basis @ z
@@ -153,7 +158,8 @@ class PrioritySolver:
             basis = basis @ vt[rank:].T
         r = basis.shape[1]
         if r:
-            z, _, flag, _ = daqp.solve(np.eye(r), basis.T @ x, basis, upper - x, lower - x)
+            z, _, flag, _ = daqp.solve(np.eye(r), basis.T @ x, basis, upper - x, lower - x,
+                                      **_SETTINGS)
             if flag < 0:
                 return x, int(flag)
             x = x + basis @ z

@@ -148,7 +148,10 @@ class Task(mink.Task):
         from workbench.model import conventions
 
         name = param.id or param.path
-        coordinates = conventions.selected(skill, param["coordinates"])
+        try:
+            coordinates = conventions.selected(skill, param["coordinates"])
+        except WorkbenchError as err:
+            raise _at_value(err, param["coordinates"]) from None
         known = set(loop.coordinates)
         bad = [c for c in coordinates if c not in known]
         if bad:
@@ -156,7 +159,10 @@ class Task(mink.Task):
                 f"{param['coordinates'].path}: coordinate '{bad[0]}' is not a coordinate of "
                 f"the loop ({', '.join(loop.coordinates)})",
                 param["coordinates"].where or param.where)
-        desired = conventions.desired_by_coordinate(skill, param)
+        try:
+            desired = conventions.desired_by_coordinate(skill, param)
+        except WorkbenchError as err:
+            raise _at_value(err, param["desired"]) from None
         every = set(conventions.feature_coordinates(skill)) | known
         problems: list[WorkbenchError] = []
         controllers: list[tuple[list[str], Controller]] = []
@@ -271,3 +277,19 @@ class Task(mink.Task):
 
     def __repr__(self) -> str:
         return f"Task({self.name!r}, coordinates={list(self.coordinates)})"
+
+
+def _at_value(err: WorkbenchError, param: Any) -> WorkbenchError:
+    """`err` placed where the offending value was set (a reference's target).
+
+    The conventions report a reference's own line (``coordinates -> axes`` in
+    the library's skill); the user's mistake is where ``axes`` was given.
+    """
+    try:
+        source = param.explain().source
+    except WorkbenchError:
+        source = None
+    where = source.where if source is not None else None
+    if where is None or where == err.where:
+        return err
+    return WorkbenchError(f"{err.message} (read through {param.path} at {err.where})", where)
