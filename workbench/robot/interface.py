@@ -26,8 +26,9 @@ class RobotState:
     q: np.ndarray               # arm joint positions (n,), in the descriptor's joint order
     qd: np.ndarray              # arm joint velocities (n,)
     wrench: np.ndarray          # (6,): force (N), torque (Nm) at the F/T sensor site, in the
-    #                             site frame, MuJoCo's sign (what the tool side exerts on the
-    #                             robot side: a hanging tool reads +m·g along world up)
+    #                             site frame, MuJoCo's sign: what the robot side exerts on the
+    #                             tool side (a hanging tool reads +m·g along world up; pushing
+    #                             the tool with F reads -F)
     inputs: dict[str, bool] = field(default_factory=dict)   # digital inputs
     gripper: float = 0.0        # measured finger opening (m, each finger, as commanded)
 

@@ -151,18 +151,23 @@ class MujocoRobot(RobotInterface):
                                      f"actuator, has {len(found)}")
             acts.append(found[0])
         self._acts = np.array(acts)
+        self._qsl = self._as_slice(self._qadr)
+        self._dsl = self._as_slice(self._dadr)
+        self._asl = self._as_slice(self._acts)
         self.velocity_limit = np.abs(m.actuator_ctrlrange[self._acts, 1]).copy()
+        self._vneg = -self.velocity_limit
         self.position_limits = m.jnt_range[jids].copy()   # (n, 2)
 
         # ---- gripper, sensor, frames, bodies
         self._grip_act = m.actuator(self.info.gripper_actuator).id
         self._grip_range = m.actuator_ctrlrange[self._grip_act].copy()
         fingers = _finger_joints(m, self.info)
-        self._finger_qadr = np.array([m.jnt_qposadr[j] for j in fingers])
-        self._finger_dadr = np.array([m.jnt_dofadr[j] for j in fingers])
+        self._finger_qadr = [int(m.jnt_qposadr[j]) for j in fingers]
+        self._finger_dadr = [int(m.jnt_dofadr[j]) for j in fingers]
         self._finger_bodies = [int(m.jnt_bodyid[j]) for j in fingers]
         self._f_adr = m.sensor_adr[m.sensor("ft_force").id]
         self._t_adr = m.sensor_adr[m.sensor("ft_torque").id]
+        self._wsl = self._as_slice(np.r_[self._f_adr:self._f_adr + 3, self._t_adr:self._t_adr + 3])
         self._ee = m.body(self.info.ee_link).id
         self._hand = m.body(self.info.tool_body).id
         self.frames = taught_frames(scene)
@@ -174,6 +179,7 @@ class MujocoRobot(RobotInterface):
             if m.eq_type[e] == mujoco.mjtEq.mjEQ_WELD and m.eq_obj1id[e] == self._hand:
                 self._welds[m.body(m.eq_obj2id[e]).name] = e
         self._eq_data0 = m.eq_data.copy()
+        self._lookup: dict[str, tuple[str, int]] = {}
         gw = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_NUMERIC, "grasp_width")
         self._scene_grasp_width = float(m.numeric_data[m.numeric_adr[gw]]) if gw >= 0 else None
 
@@ -193,6 +199,13 @@ class MujocoRobot(RobotInterface):
         self.reset()
 
     # ------------------------------------------------------------- building
+
+    @staticmethod
+    def _as_slice(idx: np.ndarray) -> slice | np.ndarray:
+        """A slice for consecutive indices (cheaper to read), else the indices."""
+        if len(idx) and (np.diff(idx) == 1).all():
+            return slice(int(idx[0]), int(idx[-1]) + 1)
+        return idx
 
     @staticmethod
     def _add_welds(spec: mujoco.MjSpec, tool_body: str) -> None:
@@ -265,19 +278,19 @@ class MujocoRobot(RobotInterface):
 
     def read(self) -> RobotState:
         d = self.data
-        return RobotState(time=float(d.time), q=d.qpos[self._qadr].copy(),
-                          qd=d.qvel[self._dadr].copy(), wrench=self._wrench.copy(),
-                          inputs=dict(self._inputs), gripper=self._opening())
+        return RobotState(d.time, d.qpos[self._qsl].copy(), d.qvel[self._dsl].copy(),
+                          self._wrench.copy(), dict(self._inputs), self._opening())
 
     def command(self, qdot: np.ndarray) -> None:
         qdot = np.asarray(qdot, dtype=float)
-        if qdot.shape != (len(self.joints),):
+        if qdot.shape != self._vneg.shape:
             raise WorkbenchError(f"joint velocity command must have shape ({len(self.joints)},), "
                                  f"not {qdot.shape}")
-        if not np.isfinite(qdot).all():
-            self.data.ctrl[self._acts] = 0.0
+        clipped = np.minimum(np.maximum(qdot, self._vneg), self.velocity_limit)
+        if not np.isfinite(clipped.sum()):   # NaN survives min/max
+            self.data.ctrl[self._asl] = 0.0
             raise WorkbenchError("joint velocity command is not finite; commanded zero")
-        self.data.ctrl[self._acts] = np.clip(qdot, -self.velocity_limit, self.velocity_limit)
+        self.data.ctrl[self._asl] = clipped
 
     def set_output(self, name: str, value: bool) -> None:
         value = bool(value)
@@ -305,7 +318,9 @@ class MujocoRobot(RobotInterface):
             self._grasp_pending = True
 
     def gripper_moving(self) -> bool:
-        if abs(float(self.data.qvel[self._finger_dadr].mean())) > GRIPPER_STILL:
+        v = self.data.qvel
+        speed = abs(float(sum(v[i] for i in self._finger_dadr))) / len(self._finger_dadr)
+        if speed > GRIPPER_STILL:
             return True
         recent = self.data.time - self._grip_time < GRIPPER_SETTLE
         return bool(recent and abs(self._grip_target - self._opening()) > 2e-4)
@@ -335,25 +350,26 @@ class MujocoRobot(RobotInterface):
     # ------------------------------------------------------------- internals
 
     def _opening(self) -> float:
-        return float(self.data.qpos[self._finger_qadr].mean())
+        q = self.data.qpos
+        return float(sum(q[i] for i in self._finger_qadr)) / len(self._finger_qadr)
 
     def _track_peak(self) -> None:
         s = self.data.sensordata
-        f = s[self._f_adr:self._f_adr + 3]
-        t = s[self._t_adr:self._t_adr + 3]
-        f2 = f[0] * f[0] + f[1] * f[1] + f[2] * f[2]
-        t2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2]
+        fx, fy, fz = s[self._f_adr:self._f_adr + 3].tolist()
+        tx, ty, tz = s[self._t_adr:self._t_adr + 3].tolist()
+        f2 = fx * fx + fy * fy + fz * fz
+        t2 = tx * tx + ty * ty + tz * tz
         if f2 > self._max_force * self._max_force:
             self._max_force = math.sqrt(f2)
         if t2 > self._max_torque * self._max_torque:
             self._max_torque = math.sqrt(t2)
 
     def _true_wrench(self) -> np.ndarray:
-        s = self.data.sensordata
-        return np.concatenate([s[self._f_adr:self._f_adr + 3], s[self._t_adr:self._t_adr + 3]])
+        return self.data.sensordata[self._wsl].copy()
 
     def _sample_wrench(self) -> None:
-        w = self._true_wrench() + self._bias
+        w = self._true_wrench()
+        w += self._bias
         if self._noise.any():
             w += self._rng.normal(0.0, 1.0, 6) * self._noise
         self._wrench = w
@@ -483,13 +499,19 @@ class MujocoRobot(RobotInterface):
 
     def truth_pose(self, name: str) -> Pose:
         """Sim only: world pose of site or body `name` (sites first)."""
-        m, d = self.model, self.data
-        sid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, name)
-        if sid >= 0:
-            return d.site_xpos[sid].copy(), _quat_of_mat(d.site_xmat[sid])
-        bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)
-        if bid >= 0:
-            return d.xpos[bid].copy(), d.xquat[bid].copy()
+        d = self.data
+        found = self._lookup.get(name)
+        if found is None:
+            m = self.model
+            sid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, name)
+            bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)
+            found = ("site", sid) if sid >= 0 else ("body", bid) if bid >= 0 else ("", -1)
+            self._lookup[name] = found
+        kind, i = found
+        if kind == "site":
+            return d.site_xpos[i].copy(), _quat_of_mat(d.site_xmat[i])
+        if kind == "body":
+            return d.xpos[i].copy(), d.xquat[i].copy()
         raise WorkbenchError(f"no site or body '{name}' in the plant")
 
     def truth_frames(self) -> dict[str, Pose]:
