@@ -7,10 +7,14 @@ The problem, for levels k = 1..p of rows ``J_k q̇ = v_k`` and bounds
     level k:   min ||J_k q̇ - v_k||²  over the minimizers of levels 0..k-1
     last:      min ||q̇||²            over the minimizers of all levels
 
+where each row's residual is normalized by the norm of its Jacobian row
+(DAQP's hierarchical mode normalizes its constraints; both methods do, so
+they agree -- it matters only for a level that cannot be achieved, where it
+decides how the shortfall is shared among the level's rows),
 so a lower level never changes what a higher one achieves (``J_high q̇`` is
 the same with or without it), and freedom no level uses stays still.
 
-Two exact ways, same answer (to the solver's tolerance, ~1e-10):
+Two ways (DAQP both), the same answer where the problem is well conditioned:
 
 - ``"hierarchical"`` (default): one call of DAQP's hierarchical mode: the
   bounds as simple bounds, the rows of each level as two-sided constraints
@@ -19,13 +23,17 @@ Two exact ways, same answer (to the solver's tolerance, ~1e-10):
   last level (in daqp 0.11 ``H=None`` fails with exit flag -8).
 - ``"sequential"``: a cascade of QPs in the null space of the levels above:
   ``q̇ = x + N z``, one DAQP solve per level with the bounds as general
-  constraints ``lower - x <= N z <= upper - x`` (``H = MᵀM + 1e-10 I``,
+  constraints ``lower - x <= N z <= upper - x`` (``H = MᵀM + 1e-6 I``,
   ``M = J_k N``), then ``N <- N null(M)``; the last level minimizes
   ``||x + N z||²``. The parametrization keeps every higher level's
-  ``J q̇`` fixed exactly, whatever bounds are active.
+  ``J q̇`` fixed exactly, whatever bounds are active, but the 1e-6
+  regularization (needed: with 1e-10 DAQP's factorization of the singular
+  ``MᵀM`` returns bound-violating or "infeasible" answers when bounds are
+  active) biases a level's own residual by up to ~1e-5 on random problems.
 
-`benchmarks/bench_control.py` times both; the hierarchical one is faster
-(one solve instead of p + 1, no Python between levels) and is the default.
+The hierarchical mode is exact (level residuals ~1e-12 with ``primal_tol``
+1e-10), one solve instead of p + 1 with no Python between levels, and
+faster (`benchmarks/bench_control.py` times both): it is the default.
 
 Every cycle the solver also reports each level (`LevelReport`): its rows, the
 rank it adds in the null space of the levels above (one small SVD per level),
@@ -49,8 +57,9 @@ import daqp
 import numpy as np
 
 METHODS = ("hierarchical", "sequential")
-_EPS = 1e-10  # regularization of a sequential level's Hessian
+_EPS = 1e-6  # regularization of a sequential level's Hessian (conditioning)
 _RANK_TOL = 1e-9  # singular values below this (times the largest, at least 1) are zero
+_MARGIN = 1e-9  # sequential levels: a bound active above stays feasible below
 _SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals of ~1e-7
 
 
@@ -145,11 +154,15 @@ class PrioritySolver:
             r = basis.shape[1]
             if J.shape[0] == 0 or r == 0:
                 continue
+            scale = 1.0 / np.maximum(np.sqrt(np.einsum("ij,ij->i", J, J)), 1e-12)
+            J = J * scale[:, None]  # rows normalized, as DAQP's hierarchical mode does
+            v = v * scale
             M = J @ basis
             H = M.T @ M
             H.flat[:: r + 1] += _EPS
             f = -(M.T @ (v - J @ x))
-            z, _, flag, _ = daqp.solve(H, f, basis, upper - x, lower - x, **_SETTINGS)
+            z, _, flag, _ = daqp.solve(H, f, basis, upper - x + _MARGIN, lower - x - _MARGIN,
+                                       **_SETTINGS)
             if flag < 0:
                 return x, int(flag)
             x = x + basis @ z
@@ -158,7 +171,8 @@ class PrioritySolver:
             basis = basis @ vt[rank:].T
         r = basis.shape[1]
         if r:
-            z, _, flag, _ = daqp.solve(np.eye(r), basis.T @ x, basis, upper - x, lower - x,
+            z, _, flag, _ = daqp.solve(np.eye(r), basis.T @ x, basis, upper - x + _MARGIN,
+                                      lower - x - _MARGIN,
                                       **_SETTINGS)
             if flag < 0:
                 return x, int(flag)
