@@ -105,6 +105,10 @@ def test_command_is_clipped_and_checked():
     with pytest.raises(WorkbenchError, match="not finite"):
         robot.command(np.array([np.nan] + [0.0] * 6))
     assert not robot.data.ctrl[robot._acts].any()     # a bad command leaves zero
+    with pytest.raises(WorkbenchError, match="not finite"):
+        robot.command(np.array([np.inf] + [0.0] * 6))
+    with pytest.raises(WorkbenchError, match="wrench_bias"):
+        MujocoRobot(wrench_bias=[1.0, 2.0])
 
 
 @pytest.mark.parametrize("robot_name,scene", [("panda", "tabletop"), ("ur5e", "tabletop"),

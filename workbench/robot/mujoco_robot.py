@@ -100,6 +100,12 @@ class MujocoRobot(RobotInterface):
     the scene's defaults (`workbench.robot.peripherals.default_peripherals`),
     ``[]`` none. `realtime` paces `wait_cycle` to the wall clock (settable
     later); headless runs go as fast as the CPU allows.
+
+    Attributes besides `RobotInterface`'s: ``velocity_limit`` (n,) and
+    ``position_limits`` (n, 2) — what a driver's datasheet gives; ``substeps``,
+    ``physics_timestep``; ``info`` (the robot's `RobotInfo`). ``model`` and
+    ``data`` are the plant: simulation, tests and reports only, never the
+    controller.
     """
 
     def __init__(self, robot: str = "panda", scene: str = "tabletop", rate: float = 250.0,
@@ -184,12 +190,16 @@ class MujocoRobot(RobotInterface):
         self._scene_grasp_width = float(m.numeric_data[m.numeric_adr[gw]]) if gw >= 0 else None
 
         # ---- noise
-        noise = np.broadcast_to(np.asarray(wrench_noise, dtype=float), (6,)).copy()
-        if (noise < 0).any():
+        try:
+            noise = np.broadcast_to(np.asarray(wrench_noise, dtype=float), (6,)).copy()
+            bias = (np.zeros(6) if wrench_bias is None
+                    else np.asarray(wrench_bias, dtype=float).reshape(6).copy())
+        except ValueError as err:
+            raise WorkbenchError(f"wrench_noise is a number or 6 numbers, wrench_bias 6 "
+                                 f"numbers: {err}") from None
+        if not (noise >= 0).all():
             raise WorkbenchError("wrench_noise must be >= 0")
-        self._noise = noise
-        self._bias = (np.zeros(6) if wrench_bias is None
-                      else np.asarray(wrench_bias, dtype=float).reshape(6).copy())
+        self._noise, self._bias = noise, bias
 
         self._realtime = bool(realtime)
         if peripherals is None:
@@ -286,11 +296,10 @@ class MujocoRobot(RobotInterface):
         if qdot.shape != self._vneg.shape:
             raise WorkbenchError(f"joint velocity command must have shape ({len(self.joints)},), "
                                  f"not {qdot.shape}")
-        clipped = np.minimum(np.maximum(qdot, self._vneg), self.velocity_limit)
-        if not np.isfinite(clipped.sum()):   # NaN survives min/max
+        if not math.isfinite(float(qdot.sum())):   # any NaN or ±inf
             self.data.ctrl[self._asl] = 0.0
             raise WorkbenchError("joint velocity command is not finite; commanded zero")
-        self.data.ctrl[self._asl] = clipped
+        self.data.ctrl[self._asl] = np.minimum(np.maximum(qdot, self._vneg), self.velocity_limit)
 
     def set_output(self, name: str, value: bool) -> None:
         value = bool(value)
