@@ -49,4 +49,11 @@ def robot_descriptor(name: str) -> Path:
     return path
 
 
-__all__ = ["load", "Library", "Parameter", "WorkbenchError", "robot_descriptor"]
+__all__ = ["load", "Library", "Parameter", "Session", "WorkbenchError", "robot_descriptor"]
+
+
+def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJoCo
+    if name == "Session":
+        from .session import Session
+        return Session
+    raise AttributeError(f"module 'workbench' has no attribute '{name}'")

@@ -96,4 +96,67 @@
       <member id="event">succeeded</member>
     </data>
   </type>
+  <type id="distance_monitor" prototype="monitor">
+    <meta>
+      <member id="description">Raises its event when the distance between frames `frame` and `reference` is less (or greater) than `distance`</member>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">workbench.components.monitors.distance</member>
+          <member id="class">DistanceMonitor</member>
+        </clone>
+      </member>
+    </meta>
+    <data>
+      <clone id="frame" prototype="frame"/>
+      <clone id="reference" prototype="frame"/>
+      <type id="distance" prototype="float">
+        <meta>
+          <member id="description">Metres</member>
+          <member id="restrictions"><member id="min">0</member></member>
+        </meta>
+        <data>0.01</data>
+      </type>
+      <type id="comparison" prototype="string">
+        <meta><member id="restrictions"><member id="enum">less, greater</member></member></meta>
+        <data>less</data>
+      </type>
+      <member id="event">succeeded</member>
+    </data>
+  </type>
+
+  <type id="frame_in_box_monitor" prototype="monitor">
+    <meta>
+      <member id="description">Raises its event while frame `frame`'s origin, in `reference`, lies in the box [lower, upper] (or, inside false, once it leaves it)</member>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">workbench.components.monitors.frame_in_box</member>
+          <member id="class">FrameInBoxMonitor</member>
+        </clone>
+      </member>
+    </meta>
+    <data>
+      <clone id="frame" prototype="frame"/>
+      <clone id="reference" prototype="frame"/>
+      <clone id="lower" prototype="float_csv">-0.01, -0.01, -0.01</clone>
+      <clone id="upper" prototype="float_csv">0.01, 0.01, 0.01</clone>
+      <clone id="inside" prototype="bool">true</clone>
+      <member id="event">succeeded</member>
+    </data>
+  </type>
+
+  <type id="gripper_monitor" prototype="monitor">
+    <meta>
+      <member id="description">Raises its event once the gripper's fingers have stopped moving</member>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">workbench.components.monitors.gripper</member>
+          <member id="class">GripperMonitor</member>
+        </clone>
+      </member>
+    </meta>
+    <data>
+      <clone id="settle" prototype="float">0.05</clone>
+      <member id="event">succeeded</member>
+    </data>
+  </type>
 </library>

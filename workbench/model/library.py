@@ -212,6 +212,27 @@ class Library:
             self._txn.append((do, undo))
             self._bump()
 
+    @contextmanager
+    def temporary(self, edits: dict[str, Any]) -> Iterator[None]:
+        """Apply ``{"skill.path": value}`` edits for the duration of a block only.
+
+        Afterwards the library is as before, and the undo history too.
+
+        >>> with lib.temporary({"my_lin_motion.offsets": 0.05}):   # doctest: +SKIP
+        ...     session.run("my_lin_motion")
+        """
+        depth = len(self._undo)
+        with self.edit():
+            for path, value in edits.items():
+                self[path] = value
+        try:
+            yield
+        finally:
+            while len(self._undo) > depth:
+                for _do, undo in reversed(self._undo.pop()):
+                    undo()
+            self._bump()
+
     def undo(self) -> bool:
         """Undo the last edit made in Python; False when there is none."""
         if not self._undo:

@@ -1,0 +1,65 @@
+<library>
+  <!-- Scripts and the skills built from them (paper, section IV.A: tare sensors, control grippers). -->
+  <type id="tare_sensor_script" prototype="script">
+    <meta>
+      <member id="description">At start, takes the current force/torque reading as zero</member>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">workbench.components.scripts.tare</member>
+          <member id="class">TareSensorScript</member>
+        </clone>
+      </member>
+    </meta>
+  </type>
+
+  <type id="gripper_script" prototype="script">
+    <meta>
+      <member id="description">At start, commands the gripper's finger opening</member>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">workbench.components.scripts.gripper</member>
+          <member id="class">GripperScript</member>
+        </clone>
+      </member>
+    </meta>
+    <data>
+      <type id="opening" prototype="float">
+        <meta>
+          <member id="description">Finger opening (m)</member>
+          <member id="restrictions"><member id="min">0</member></member>
+        </meta>
+      </type>
+    </data>
+  </type>
+
+  <clone id="tare" prototype="idle">
+    <member id="scripts">
+      <clone id="tare" prototype="tare_sensor_script"/>
+    </member>
+    <member id="monitors">
+      <clone id="done" prototype="duration_monitor">
+        <member id="duration">0</member>
+      </clone>
+    </member>
+  </clone>
+
+  <clone id="gripper_skill" prototype="idle">
+    <clone id="opening" prototype="float"/>
+    <member id="scripts">
+      <clone id="fingers" prototype="gripper_script">
+        <member id="opening" reference_id="opening"/>
+      </clone>
+    </member>
+    <member id="monitors">
+      <clone id="stopped" prototype="gripper_monitor"/>
+    </member>
+  </clone>
+
+  <clone id="open_gripper" prototype="gripper_skill">
+    <member id="opening" reference_id="robot.gripper.open"/>
+  </clone>
+
+  <clone id="close_gripper" prototype="gripper_skill">
+    <member id="opening" reference_id="robot.gripper.closed"/>
+  </clone>
+</library>

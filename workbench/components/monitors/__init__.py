@@ -1,0 +1,1 @@
+"""Monitors: stop conditions that raise events."""

@@ -1,0 +1,1 @@
+"""Scripts: supporting functions started and stopped with their skill."""

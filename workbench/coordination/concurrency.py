@@ -1,0 +1,25 @@
+"""``concurrency_skill``: all sub-skills at once, prioritized by order (DESIGN §7).
+
+Their tasks are solved together, strictly prioritized in the depth-first order
+of the sub-skills; the first event raised inside ends the concurrency with
+that event.
+"""
+
+from __future__ import annotations
+
+from .composite import CompositeSkill
+from .cycle import Cycle
+from .skill import Skill
+
+
+class ConcurrencySkill(CompositeSkill):
+    def start(self, cycle: Cycle) -> None:
+        super().start(cycle)
+        for child in self.children:
+            child.start(cycle)
+
+    def active_children(self) -> list[Skill]:
+        return list(self.children) if self.active else []
+
+    def on_child_event(self, child: Skill, event: str, cycle: Cycle) -> str | None:
+        return event

@@ -1,0 +1,79 @@
+"""What a run returns: the final event, durations, and a per-cycle trace for plots."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+
+@dataclass
+class Trace:
+    """Per control cycle: time, active skill path, q, commanded q̇, tared wrench,
+    task errors, and the events raised (``(time, skill path, event)``)."""
+
+    time: list[float] = field(default_factory=list)
+    path: list[str] = field(default_factory=list)
+    q: list[np.ndarray] = field(default_factory=list)
+    qdot: list[np.ndarray] = field(default_factory=list)
+    wrench: list[np.ndarray] = field(default_factory=list)
+    errors: list[dict[str, float]] = field(default_factory=list)
+    levels: list[list[Any]] = field(default_factory=list)
+    events: list[tuple[float, str, str]] = field(default_factory=list)
+
+    def append(self, time: float, path: str, q: np.ndarray, qdot: np.ndarray,
+               wrench: np.ndarray, errors: dict[str, float], levels: list[Any]) -> None:
+        self.time.append(time)
+        self.path.append(path)
+        self.q.append(q.copy())
+        self.qdot.append(qdot.copy())
+        self.wrench.append(wrench.copy())
+        self.errors.append(errors)
+        self.levels.append(levels)
+
+    def __len__(self) -> int:
+        return len(self.time)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The numeric columns as arrays (``time``, ``q``, ``qdot``, ``wrench``)."""
+        n = len(self.q[0]) if self.q else 0
+        return {
+            "time": np.asarray(self.time),
+            "q": np.asarray(self.q).reshape(-1, n),
+            "qdot": np.asarray(self.qdot).reshape(-1, n),
+            "wrench": np.asarray(self.wrench).reshape(-1, 6),
+        }
+
+    def error(self, coordinate: str) -> np.ndarray:
+        """One coordinate's task error over time (NaN where no task controlled it)."""
+        return np.array([e.get(coordinate, np.nan) for e in self.errors])
+
+
+@dataclass
+class RunResult:
+    """The outcome of a run. ``event`` is None when the run timed out."""
+
+    event: str | None
+    sim_time: float
+    cycles: int
+    wall_time: float
+    trace: Trace
+    frames: dict[str, dict[str, list[float]]] = field(default_factory=dict)
+    bodies: dict[str, dict[str, list[float]]] = field(default_factory=dict)
+    max_wrench: dict[str, float] = field(default_factory=dict)
+    message: str | None = None
+
+    @property
+    def realtime_factor(self) -> float:
+        return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
+
+    def to_json(self) -> dict[str, Any]:
+        """The ``workbench run --json`` object (DESIGN §11)."""
+        return {"event": self.event, "sim_time": round(self.sim_time, 6), "cycles": self.cycles,
+                "frames": self.frames, "bodies": self.bodies, "max_wrench": self.max_wrench}
+
+    def __repr__(self) -> str:
+        ended = f"ended with '{self.event}'" if self.event else "timed out"
+        return (f"<RunResult {ended} after {self.sim_time:.3f} s simulated, {self.cycles} cycles, "
+                f"{self.realtime_factor:.1f}× real time>")

@@ -1,0 +1,119 @@
+"""From parameters to runtime objects (paper, section III.C; DESIGN §1, §4).
+
+A parameter's ``meta.implementation`` lists how it can be instantiated; the
+workbench uses the ``python`` entry: the class ``class`` in module ``module``.
+Only classes in allowed packages may be named — the project's component
+library (``workbench``; the paper's ``component_library.*`` is its alias for
+``workbench.components.*``) and packages a user allows explicitly with
+`allow_package`. Anything else (``os``, ``subprocess``, a user module not
+allowed) is refused with a `WorkbenchError` at the implementation's
+file:line, before anything is imported.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from .errors import WorkbenchError
+from .model import Parameter
+
+_ALLOWED: set[str] = {"workbench"}
+# The paper's name of the component library (Listing 1), mapped onto ours.
+_ALIASES = {"component_library": "workbench.components"}
+
+
+def allow_package(name: str) -> None:
+    """Allow implementations from package `name` (and its sub-modules).
+
+    >>> wb.instantiate.allow_package("my_company.monitors")   # doctest: +SKIP
+    """
+    if not name or not all(part.isidentifier() for part in name.split(".")):
+        raise WorkbenchError(f"'{name}' is not a package name")
+    _ALLOWED.add(name)
+
+
+def allowed_packages() -> list[str]:
+    return sorted(_ALLOWED | set(_ALIASES))
+
+
+def module_name(module: str) -> str:
+    """The module actually imported for an implementation's `module` (aliases applied)."""
+    head, _, rest = module.partition(".")
+    if head in _ALIASES:
+        return _ALIASES[head] + ("." + rest if rest else "")
+    return module
+
+
+def _is_allowed(module: str) -> bool:
+    return any(module == p or module.startswith(p + ".") for p in _ALLOWED)
+
+
+def python_implementation(param: Parameter) -> tuple[str, str, str | None] | None:
+    """(module, class, file:line) of the parameter's Python implementation, or None."""
+    impl = param.meta["implementation"]
+    for item in impl:
+        if item.prototype == "python" or ("module" in item and "class" in item):
+            module = item["module"].value
+            cls = item["class"].value
+            where = item["module"].where or item.where
+            if not module or not cls:
+                raise WorkbenchError(f"{param.path}: python implementation needs a module and "
+                                     "a class", item.where)
+            return module, cls, where
+    return None
+
+
+def implementation_class(param: Parameter) -> type | None:
+    """The class a parameter names, imported only if its package is allowed."""
+    found = python_implementation(param)
+    if found is None:
+        return None
+    module, cls, where = found
+    real = module_name(module)
+    if not _is_allowed(real):
+        raise WorkbenchError(
+            f"implementation '{module}.{cls}' of {param.path} is outside the allowed packages "
+            f"({', '.join(allowed_packages())}); allow it with "
+            f"workbench.instantiate.allow_package('{module.split('.')[0]}')", where)
+    try:
+        mod = importlib.import_module(real)
+    except ImportError as err:
+        raise WorkbenchError(f"implementation module '{module}' of {param.path} cannot be "
+                             f"imported: {err}", where) from None
+    klass = getattr(mod, cls, None)
+    if not isinstance(klass, type):
+        raise WorkbenchError(f"module '{module}' has no class '{cls}' (for {param.path})",
+                             where)
+    return klass
+
+
+def natives(param: Parameter) -> dict[str, Any]:
+    """A dictionary parameter's data as constructor arguments (Python natives)."""
+    return {child.id: child.value for child in param if child.id is not None}
+
+
+def instantiate(param: Parameter, **context: Any) -> Any:
+    """Build the object a parameter describes.
+
+    A component class gets the parameter's data as native keyword arguments
+    (``ControlErrorMonitor(coordinates=["z"], errors=[...], samples=10,
+    event="succeeded")``). A container class (a skill, a loop) that needs the
+    parameter tree itself defines ``from_parameter(param, **context)``.
+    Constructor errors are reported at the parameter's file:line.
+    """
+    klass = implementation_class(param)
+    if klass is None:
+        raise WorkbenchError(f"{param.path} ({param.prototype}) has no python implementation",
+                             param.where)
+    factory = getattr(klass, "from_parameter", None)
+    try:
+        if factory is not None:
+            return factory(param, **context)
+        return klass(**natives(param), **context)
+    except WorkbenchError as err:
+        if err.where is None:
+            raise WorkbenchError(err.message, param.where) from None
+        raise
+    except (TypeError, ValueError) as err:
+        raise WorkbenchError(f"{param.path}: {klass.__name__}: {err}", param.where) from None

@@ -1,0 +1,153 @@
+"""A session: run skills on a (simulated) robot from a notebook, cycle by cycle.
+
+>>> import workbench as wb
+>>> lib = wb.load("tests/data/listings.xml", robot="panda")          # doctest: +SKIP
+>>> s = wb.Session(lib, scene="tabletop")                            # doctest: +SKIP
+>>> result = s.run("my_lin_motion", timeout=10)                      # doctest: +SKIP
+>>> result.event                                                     # doctest: +SKIP
+'succeeded'
+
+Step by step, with a breakpoint on an event, editing while paused::
+
+    s.start("my_approach", breakpoints=["succeeded"])
+    s.resume()                     # runs until the first sub-skill succeeds
+    lib["my_approach"].offsets = "0, 0, 0.05, 0, 0, 0"   # edited while paused
+    s.resume()                     # the skills started from now on read the edit
+    s.stop()
+
+`overrides` apply edits for one run only (the library is as before afterwards):
+``s.run("my_lin_motion", overrides={"my_lin_motion.offsets": 0.05})``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from contextlib import contextmanager
+from typing import Any
+
+from .errors import WorkbenchError
+from .execution.result import RunResult
+from .execution.runner import Runner
+from .kinematics import FrameTree
+from .model import Library, Parameter
+
+
+class Session:
+    """One robot in one scene, with the library whose skills it runs.
+
+    Args:
+        library: the loaded skills; must define the global ``robot`` (load it
+            with ``wb.load(..., robot="panda")``).
+        scene: ``tabletop``, ``peg_in_hole``, ``top_hat_rail`` or ``screwdriving``.
+        rate: control rate in Hz (100–1000).
+        perturb: ``{body: (dx, dy, dz)}`` displacements of workpieces.
+        realtime: pace the simulation to the wall clock (for watching).
+        robot_options: passed to `MujocoRobot` (noise, bias, seed, peripherals).
+    """
+
+    def __init__(self, library: Library, scene: str = "tabletop", rate: float = 250.0,
+                 perturb: dict[str, tuple[float, float, float]] | None = None,
+                 realtime: bool = False, **robot_options: Any) -> None:
+        from .robot import MujocoRobot
+        from .sim.scene import build_kinematic_model
+
+        if "robot" not in library:
+            raise WorkbenchError("the library defines no 'robot': load one with "
+                                 "wb.load(..., robot='panda')")
+        self.library = library
+        self.robot_param = library["robot"]
+        name = str(self.robot_param["name"].value)
+        self.scene = scene
+        self.robot = MujocoRobot(name, scene, rate=rate, perturb=perturb, realtime=realtime,
+                                 **robot_options)
+        self.tree = FrameTree(build_kinematic_model(name, scene),
+                              self.robot_param["joints"].value)
+        self.runner: Runner | None = None
+        self.breakpoints: set[str] = set()
+        self.paused_on: str | None = None
+        self.observers: list[Callable[[Runner], None]] = []
+        self._overrides: list[Any] = []
+
+    # ------------------------------------------------------------- one run
+    def run(self, skill: str | Parameter, timeout: float = 30.0,
+            overrides: dict[str, Any] | None = None, reset: bool = True) -> RunResult:
+        """Run a skill to its end (or the timeout) and return the result."""
+        with self._temporary(overrides):
+            self.start(skill, reset=reset)
+            assert self.runner is not None
+            result = self.runner.run(timeout)
+        return result
+
+    def start(self, skill: str | Parameter, breakpoints: Iterable[str] = (),
+              reset: bool = True) -> Runner:
+        """Build the skill and start it (paused before its first cycle)."""
+        param = self.library[skill] if isinstance(skill, str) else skill
+        if self.runner is not None and not self.runner.done:
+            self.runner.stop()
+        if reset:
+            self.robot.reset()
+            for name in list(self.tree.temporary_frames()):
+                self.tree.remove_frame(name)
+        self.runner = Runner(param, self.robot_param, self.robot, self.tree)
+        self.runner.observers.extend(self.observers)
+        self.breakpoints = set(breakpoints)
+        self.runner.start()
+        self.paused_on = None
+        return self.runner
+
+    def step(self, cycles: int = 1) -> str | None:
+        """Run a number of cycles; returns the final event if the run ended."""
+        runner = self._runner()
+        for _ in range(cycles):
+            event = runner.step()
+            if runner.done:
+                return event
+        return None
+
+    def resume(self, timeout: float = 30.0) -> RunResult:
+        """Run until the end, a breakpoint event, or `timeout` s of robot time."""
+        runner = self._runner()
+        seen = len(runner.trace.events)
+
+        def hit(r: Runner) -> bool:
+            nonlocal seen
+            for _t, _path, event in r.trace.events[seen:]:
+                if event in self.breakpoints:
+                    self.paused_on = event
+                    seen = len(r.trace.events)
+                    return True
+            seen = len(r.trace.events)
+            return False
+
+        self.paused_on = None
+        return runner.run(timeout, until=hit)
+
+    def stop(self) -> RunResult:
+        """Stop the running skill (scripts clean up) and return what ran."""
+        runner = self._runner()
+        runner.stop()
+        return runner.result()
+
+    @property
+    def active(self) -> str | None:
+        """The active skill path, e.g. ``my_approach/above``."""
+        if self.runner is None or self.runner.done:
+            return None
+        return self.runner.root.active_path()
+
+    def _runner(self) -> Runner:
+        if self.runner is None:
+            raise WorkbenchError("no skill started: call start(skill) or run(skill)")
+        return self.runner
+
+    @contextmanager
+    def _temporary(self, overrides: dict[str, Any] | None):  # noqa: ANN202
+        if not overrides:
+            yield
+            return
+        with self.library.temporary(overrides):
+            yield
+
+    def __repr__(self) -> str:
+        state = self.active or "idle"
+        return f"<Session {self.robot_param['name'].value} in {self.scene}: {state}>"
