@@ -109,7 +109,7 @@ def test_listing_3s_task_gets_a_position_controller_per_group(library, tree):
     assert task.coordinates == ("z", "yaw")
     assert task.desired.tolist() == [0.1, 0.0]
     [(rows_z, ctrl_z), (rows_yaw, ctrl_yaw)] = task._groups
-    assert rows_z.tolist() == [0] and rows_yaw.tolist() == [1]
+    assert (rows_z, rows_yaw) == (slice(0, 1), slice(1, 2))
     assert (ctrl_z.gain, ctrl_z.max_velocity) == (5.0, 0.25)
     assert ctrl_yaw.max_velocity == 1.0
 
@@ -133,6 +133,16 @@ def test_angle_errors_are_wrapped(library, tree):
     task.set_desired([state.values[5] + 2 * np.pi - 0.1])
     task.update(state, 0.004)
     assert task.errors["yaw"] == pytest.approx(-0.1)
+
+
+def test_controllers_of_interleaved_coordinates_write_their_rows(library, tree):
+    skill = library["cartesian"].clone("interleaved", tool="grip_point", target="component_1")
+    loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
+    fast, slow = PositionController(2.0, 10.0), PositionController(1.0, 10.0)
+    task = Task(loop, ["x", "y", "z"], [1.0, 1.0, 1.0], [(["x", "z"], fast), (["y"], slow)])
+    state = loop.evaluate()
+    task.update(state, 0.004)
+    assert task.velocity == pytest.approx(np.array([2.0, 1.0, 2.0]) * task.error)
 
 
 def test_position_controller_is_proportional_and_bounded():

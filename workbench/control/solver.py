@@ -183,21 +183,27 @@ class PrioritySolver:
 
     def _report(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
                 x: np.ndarray, names: Sequence[tuple[str, ...]]) -> list[LevelReport]:
+        # rank added by level k = rank(J_1..J_k) - rank(J_1..J_k-1): singular values
+        # only (numpy's full SVD per level costs twice as much here)
+        stacked = np.concatenate(jacobians)
+        svd = np.linalg.svd
         reports = []
-        basis = self._eye
+        end = 0
+        previous = 0
+        tolerance = self.tolerance
         for i, (J, v) in enumerate(zip(jacobians, velocities, strict=True)):
             k = J.shape[0]
             rank = 0
-            if k and basis.shape[1]:
-                M = J @ basis
-                _, s, vt = np.linalg.svd(M)
-                rank = int(np.sum(s > _RANK_TOL * max(1.0, s[0])))
-                basis = basis @ vt[rank:].T
-            residual = float(np.linalg.norm(J @ x - v)) if k else 0.0
-            sacrificed = residual > self.tolerance * (1.0 + float(np.linalg.norm(v)))
-            reason = None
-            if sacrificed:
-                reason = "priority" if rank < k else "limits"
+            residual = 0.0
+            if k:
+                end += k
+                s = svd(stacked[:end], compute_uv=False)
+                total = int(np.count_nonzero(s > _RANK_TOL * max(1.0, s[0])))
+                rank, previous = total - previous, total
+                d = J @ x - v
+                residual = float(np.sqrt(d @ d))
+            sacrificed = residual > tolerance * (1.0 + float(np.sqrt(v @ v)))
+            reason = ("priority" if rank < k else "limits") if sacrificed else None
             reports.append(LevelReport(i + 1, names[i] if i < len(names) else (), k, rank,
                                        residual, sacrificed, reason))
         return reports

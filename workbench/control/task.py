@@ -91,7 +91,7 @@ class Task(mink.Task):
                                  f"(the loop gives {', '.join(known)})", where)
         if len(set(self.coordinates)) != k:
             raise WorkbenchError(f"task '{self.name}': a coordinate is listed twice", where)
-        self.index = np.array([known.index(c) for c in self.coordinates], dtype=int)
+        self.index = _as_slice([known.index(c) for c in self.coordinates])
         self.desired = np.zeros(k)
         self.set_desired(desired)
         self._groups: list[tuple[np.ndarray, Controller]] = []
@@ -106,12 +106,13 @@ class Task(mink.Task):
                                          "controllers", where)
                 owner[c] = controller
             if rows:
-                self._groups.append((np.array(rows, dtype=int), controller))
+                self._groups.append((_as_slice(sorted(rows)), controller))
         uncovered = [c for c in self.coordinates if c not in owner]
         if uncovered:
             raise WorkbenchError(f"task '{self.name}': coordinate '{uncovered[0]}' has no "
                                  "controller (no controller_assignment lists it)", where)
-        force_rows = [i for rows, c in self._groups if c.quantity == "force" for i in rows]
+        force_rows = [i for rows, c in self._groups if c.quantity == "force"
+                      for i in range(k)[rows]]
         self._force_rows = np.array(sorted(force_rows), dtype=int)
         self._force_components = np.array(
             [wrench_component(self.coordinates[i]) for i in self._force_rows], dtype=int)
@@ -252,9 +253,12 @@ class Task(mink.Task):
                                        - wrench[self._force_components])
         velocity = self.velocity
         for rows, controller in self._groups:
-            out = velocity[rows]
-            controller.velocity(error[rows], dt, out)
-            velocity[rows] = out
+            if isinstance(rows, slice):
+                controller.velocity(error[rows], dt, velocity[rows])  # a view
+            else:
+                out = velocity[rows]
+                controller.velocity(error[rows], dt, out)
+                velocity[rows] = out
         self.jacobian = state.jacobian[index]
         self.dt = dt
         self.errors = dict(zip(self.coordinates, error.tolist(), strict=True))
@@ -293,3 +297,10 @@ def _at_value(err: WorkbenchError, param: Any) -> WorkbenchError:
     if where is None or where == err.where:
         return err
     return WorkbenchError(f"{err.message} (read through {param.path} at {err.where})", where)
+
+
+def _as_slice(index: list[int]) -> slice | np.ndarray:
+    """A slice (views, no copies) when the indices are consecutive, else an index array."""
+    if index and index == list(range(index[0], index[0] + len(index))):
+        return slice(index[0], index[0] + len(index))
+    return np.array(index, dtype=int)

@@ -1,0 +1,160 @@
+"""Cost of one control cycle: kinematics + controllers + strict-priority solve.
+
+A 3-level concurrency on the panda in the tabletop scene, as the paper's
+``slide`` skill composes it: (1) a force task on z (``force_controller``),
+(2) a velocity feed-forward task on x (``velocity_feedforward_controller``),
+(3) a pose-holding task on all six coordinates (``position_controller``,
+``cartesian_tracking``), each skill with its own kinematic loop. A cycle is
+``Stack.solve(levels, dt, q=q, wrench=w)``: frame-tree update, three loop
+evaluations, the wrench at the feature frame, the controllers, one
+hierarchical QP and the per-level report. 10,000 cycles, each timed, at
+configurations of a trajectory the stack itself commands (plus noise).
+
+Baselines in the same run: the sequential cascade on the same levels, and one
+``mink.solve_ik`` call with the same (already updated) tasks weighted
+(`workbench.control.weighted`; limits: mink's ConfigurationLimit and
+VelocityLimit; solver daqp).
+
+Prints human-readable figures, then as its last line one JSON object with
+``cycle_median_us``, ``cycle_p99_us``, ``ratio_vs_mink``.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import workbench as wb
+from workbench.control import Stack, Task, WeightedSolver
+from workbench.kinematics import FrameTree
+from workbench.kinematics.from_parameters import loop_from_parameters
+from workbench.sim.scene import build_kinematic_model
+
+CYCLES = 10_000
+DT = 0.004
+
+SKILLS = """<library>
+  <clone id="bench_force" prototype="cartesian">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="tasks">
+      <clone id="task" prototype="task">
+        <member id="coordinates">z</member>
+        <member id="desired">-5</member>
+        <member id="controller_assignments">
+          <clone prototype="controller_assignment">
+            <member id="controller"><clone prototype="force_controller"/></member>
+          </clone>
+        </member>
+      </clone>
+    </member>
+  </clone>
+  <clone id="bench_velocity" prototype="cartesian">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="tasks">
+      <clone id="task" prototype="task">
+        <member id="coordinates">x</member>
+        <member id="controller_assignments">
+          <clone prototype="controller_assignment">
+            <member id="controller">
+              <clone prototype="velocity_feedforward_controller">
+                <member id="velocity">0.02</member>
+              </clone>
+            </member>
+          </clone>
+        </member>
+      </clone>
+    </member>
+  </clone>
+  <clone id="bench_hold" prototype="cartesian_tracking">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="offsets">0.1, 0.0, 0.2, 3.14159, 0, 0</member>
+  </clone>
+</library>
+"""
+
+
+def setup() -> tuple[Stack, list[list[Task]], np.ndarray]:
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench_skills.xml"
+        path.write_text(SKILLS)
+        lib = wb.load(path, library=True, robot="panda")
+        tree = FrameTree(build_kinematic_model("panda", "tabletop"),
+                         lib["robot"]["joints"].value)
+        home = np.array(lib["robot"]["home"].value)
+        tree.update(home)
+        levels = []
+        for skill_id, task_path in (("bench_force", ("tasks", "task")),
+                                    ("bench_velocity", ("tasks", "task")),
+                                    ("bench_hold", ("tasks", "tracking_task"))):
+            skill = lib[skill_id]
+            loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
+            param = skill[task_path[0]][task_path[1]]
+            levels.append([Task.from_parameter(param, skill=skill, loop=loop)])
+        return Stack.from_robot(lib["robot"], tree), levels, home
+
+
+def percentiles(samples: list[float]) -> tuple[float, float]:
+    a = np.array(samples) * 1e6
+    return float(np.median(a)), float(np.percentile(a, 99))
+
+
+def main() -> None:
+    stack, levels, home = setup()
+    weighted = WeightedSolver(stack)
+    tasks = weighted.weigh(levels)
+    rng = np.random.default_rng(0)
+    wrench = np.zeros(6)
+    q = home.copy()
+    ours: dict[str, list[float]] = {"hierarchical": [], "sequential": []}
+    mink_times: list[float] = []
+    sacrificed = 0
+    failures = 0
+    statuses: dict[str, int] = {}
+    clock = time.perf_counter
+    for i in range(CYCLES + 200):
+        wrench[:] = rng.normal(0.0, 1.0, 6)
+        wrench[2] -= 4.0
+        q_now = q + rng.normal(0.0, 1e-3, 7)
+        for method in ("sequential", "hierarchical"):  # the default last: its q̇ is applied
+            stack.solver.method = method
+            t0 = clock()
+            result = stack.solve(levels, DT, q=q_now, wrench=wrench)
+            t1 = clock()
+            if i >= 200:
+                ours[method].append(t1 - t0)
+        # the tasks are updated at q_now: the weighted solve of the same cycle
+        t0 = clock()
+        weighted.solve(tasks, DT)
+        t1 = clock()
+        if i >= 200:
+            mink_times.append(t1 - t0)
+            sacrificed += sum(lv.sacrificed for lv in result.levels)
+            if not result.ok:
+                failures += 1
+                statuses[result.status] = statuses.get(result.status, 0) + 1
+        q = q_now + result.qdot * DT
+    hier_med, hier_p99 = percentiles(ours["hierarchical"])
+    seq_med, seq_p99 = percentiles(ours["sequential"])
+    mink_med, mink_p99 = percentiles(mink_times)
+    print(f"control cycle, panda, 3 levels (force z, velocity x, hold 6), {CYCLES} cycles")
+    print(f"  hierarchical (DAQP break_points): median {hier_med:7.1f} us, p99 {hier_p99:7.1f} us")
+    print(f"  sequential (cascade of QPs):      median {seq_med:7.1f} us, p99 {seq_p99:7.1f} us")
+    print(f"  mink.solve_ik, weighted (alone):  median {mink_med:7.1f} us, p99 {mink_p99:7.1f} us")
+    print(f"  ratio full cycle / mink solve_ik: {hier_med / mink_med:.2f}")
+    print(f"  failed solves (hierarchical): {failures} {statuses}; "
+          f"sacrificed levels: {sacrificed / CYCLES:.2f} per cycle")
+    print(json.dumps({"cycle_median_us": round(hier_med, 1), "cycle_p99_us": round(hier_p99, 1),
+                      "ratio_vs_mink": round(hier_med / mink_med, 3),
+                      "sequential_median_us": round(seq_med, 1),
+                      "mink_median_us": round(mink_med, 1)}))
+
+
+if __name__ == "__main__":
+    main()
