@@ -36,7 +36,7 @@ The hierarchical mode is exact (level residuals ~1e-12 with ``primal_tol``
 faster (`benchmarks/bench_control.py` times both): it is the default.
 
 Every cycle the solver also reports each level (`LevelReport`): its rows, the
-rank it adds in the null space of the levels above (one small SVD per level),
+rank it adds in the null space of the levels above (one batched SVD),
 its residual ``||J_k q̇ - v_k||``, and whether it was sacrificed (residual
 above ``tolerance * (1 + ||v_k||)``): ``reason="priority"`` when it lost rank
 to the levels above (or is singular), ``"limits"`` when it kept its rank but
@@ -95,6 +95,7 @@ class PrioritySolver:
         self._break_points = np.zeros(0, dtype=np.int32)
         self._sense = np.zeros(0, dtype=np.int32)
         self.last_status = 0
+        self._batch = np.zeros((0, 0, n))
 
     def _prepare(self, rows: tuple[int, ...]) -> None:
         if rows == self._structure:
@@ -183,23 +184,28 @@ class PrioritySolver:
 
     def _report(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
                 x: np.ndarray, names: Sequence[tuple[str, ...]]) -> list[LevelReport]:
-        # rank added by level k = rank(J_1..J_k) - rank(J_1..J_k-1): singular values
-        # only (numpy's full SVD per level costs twice as much here)
-        stacked = np.concatenate(jacobians)
-        svd = np.linalg.svd
-        reports = []
+        # rank added by level k = rank(J_1..J_k) - rank(J_1..J_k-1), from the singular
+        # values of all the stacks J_1..J_k at once: one batched SVD (zero rows pad)
+        p = len(jacobians)
+        rows = sum(j.shape[0] for j in jacobians)
+        batch = self._batch
+        if batch.shape != (p, rows, self.n):
+            batch = self._batch = np.zeros((p, rows, self.n))
         end = 0
+        for i, J in enumerate(jacobians):
+            end += J.shape[0]
+            batch[i:, end - J.shape[0]:end] = J
+        singular = np.linalg.svd(batch, compute_uv=False)
+        largest = np.maximum(singular[:, :1], 1.0)
+        totals = np.count_nonzero(singular > _RANK_TOL * largest, axis=1).tolist()
+        reports = []
         previous = 0
         tolerance = self.tolerance
         for i, (J, v) in enumerate(zip(jacobians, velocities, strict=True)):
             k = J.shape[0]
-            rank = 0
+            rank, previous = totals[i] - previous, totals[i]
             residual = 0.0
             if k:
-                end += k
-                s = svd(stacked[:end], compute_uv=False)
-                total = int(np.count_nonzero(s > _RANK_TOL * max(1.0, s[0])))
-                rank, previous = total - previous, total
                 d = J @ x - v
                 residual = float(np.sqrt(d @ d))
             sacrificed = residual > tolerance * (1.0 + float(np.sqrt(v @ v)))
