@@ -1,4 +1,4 @@
-"""The command line (DESIGN §11): ``workbench check | show | export``.
+"""The command line (DESIGN §11): ``workbench run | check | show | export``.
 
 Every command loads the skill library (``skills/``) first — a given file that
 is part of it is not loaded twice — then (``check``, ``show``) the robot's
@@ -122,9 +122,65 @@ def cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def _perturb(items: list[str]) -> dict[str, tuple[float, float, float]]:
+    out: dict[str, tuple[float, float, float]] = {}
+    for item in items:
+        body, eq, rest = item.partition("=")
+        try:
+            values = [float(v) for v in rest.split(",")]
+        except ValueError:
+            values = []
+        if not eq or not body or len(values) != 3:
+            raise WorkbenchError(f"--perturb {item}: expected BODY=dx,dy,dz (metres)")
+        out[body] = (values[0], values[1], values[2])
+    return out
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from .sim.scene import bodies, list_scenes
+
+    if args.scene not in list_scenes():
+        raise WorkbenchError(f"unknown scene '{args.scene}' (known: {', '.join(list_scenes())})")
+    perturb = _perturb(args.perturb)
+    known = bodies(args.scene)
+    for body in perturb:
+        if body not in known:
+            raise WorkbenchError(f"--perturb: scene '{args.scene}' has no body '{body}' "
+                                 f"(bodies: {', '.join(known)})")
+    if not 100 <= args.rate <= 1000:
+        raise WorkbenchError(f"--rate {args.rate:g}: the control rate must be 100-1000 Hz")
+    lib = _library([args.file], args.robot)
+    view = _skill(lib, args.file, args.skill)
+    from .session import Session
+
+    if args.viz:
+        print("warning: --viz: the viewer is not available in this version", file=sys.stderr)
+    session = Session(lib, scene=args.scene, rate=args.rate, perturb=perturb)
+    result = session.run(view, timeout=args.timeout)
+    if args.json:
+        print(json.dumps(result.to_json()))
+    else:
+        ended = f"ended with '{result.event}'" if result.event else str(result.message)
+        print(f"{view.id}: {ended} after {result.sim_time:.3f} s ({result.cycles} cycles, "
+              f"{result.realtime_factor:.1f}x real time); peak force "
+              f"{result.max_wrench.get('force', 0.0):.1f} N")
+    return 0 if result.event is not None else 1
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="workbench", description="The skill workbench")
     sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run a skill on the simulated robot")
+    r.add_argument("file", metavar="FILE.xml")
+    r.add_argument("--skill")
+    r.add_argument("--robot", default="panda")
+    r.add_argument("--scene", default="tabletop")
+    r.add_argument("--rate", type=float, default=250.0, metavar="HZ")
+    r.add_argument("--timeout", type=float, default=60.0, metavar="S")
+    r.add_argument("--perturb", action="append", default=[], metavar="BODY=dx,dy,dz")
+    r.add_argument("--json", action="store_true")
+    r.add_argument("--viz", action="store_true")
+    r.set_defaults(func=cmd_run)
     c = sub.add_parser("check", help="load, resolve every reference, static checks")
     c.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
     c.add_argument("--robot", default="panda")

@@ -50,9 +50,13 @@ def _is_allowed(module: str) -> bool:
 
 
 def python_implementation(param: Parameter) -> tuple[str, str, str | None] | None:
-    """(module, class, file:line) of the parameter's Python implementation, or None."""
+    """(module, class, file:line) of the parameter's Python implementation, or None.
+
+    A derived prototype's ``<member id="implementation">`` appends to the list it
+    inherits, so the last ``python`` entry — the most derived one — is used.
+    """
     impl = param.meta["implementation"]
-    for item in impl:
+    for item in reversed(list(impl)):
         if item.prototype == "python" or ("module" in item and "class" in item):
             module = item["module"].value
             cls = item["class"].value

@@ -75,6 +75,15 @@
 
   <clone id="hold_pose" prototype="cartesian_tracking">
     <member id="target">hold_temp_frame</member>
+    <!-- holding is stiffer than moving: a push is corrected within a few cycles -->
+    <member id="tasks">
+      <member id="tracking_task">
+        <member id="controller_assignments">
+          <member id="position"><member id="controller"><member id="gain">25</member></member></member>
+          <member id="orientation"><member id="controller"><member id="gain">25</member></member></member>
+        </member>
+      </member>
+    </member>
     <member id="scripts">
       <clone prototype="temp_frame_script">
         <member id="frame" reference_id="target"/>

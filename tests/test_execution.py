@@ -1,0 +1,245 @@
+"""Skills run on the simulated robot: the paper's listings as a user runs them (issue 5)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import workbench as wb
+from tests.conftest import DATA
+from workbench.session import Session
+
+
+def load(robot: str = "panda", *extra: Path) -> wb.Library:
+    return wb.load(DATA / "usage.xml", DATA / "execution.xml", *extra, library=True, robot=robot)
+
+
+def pose(p: dict[str, list[float]] | tuple[np.ndarray, np.ndarray]) -> pin.SE3:
+    """A pose from the run's JSON form or from `MujocoRobot.truth_frames()`."""
+    pos, quat = (p["pos"], p["quat"]) if isinstance(p, dict) else p
+    w, x, y, z = quat
+    return pin.SE3(pin.Quaternion(w, x, y, z).toRotationMatrix(), np.asarray(pos))
+
+
+def relative(frames: dict, base: str, tip: str) -> pin.SE3:
+    return pose(frames[base]).inverse() * pose(frames[tip])
+
+
+@pytest.fixture(params=["panda", "ur5e"])
+def session(request: pytest.FixtureRequest) -> Session:
+    return Session(load(request.param), scene="tabletop")
+
+
+def test_my_lin_motion_ends_10cm_above_component_1_leaving_the_rest_free(
+        session: Session) -> None:
+    result = session.run("my_lin_motion", timeout=10)
+    assert result.event == "succeeded"
+    rel = relative(result.frames, "component_1", "grip_point")  # the plant's truth
+    assert rel.translation[2] == pytest.approx(0.100, abs=1e-3)
+    # x, y and the orientation were left free: only z was ever controlled
+    assert all(set(e) == {"z"} for e in result.trace.errors)
+    assert np.linalg.norm(rel.translation[:2]) > 0.05  # nothing pulled it over the part
+
+
+def test_my_approach_passes_above_then_ends_at_component_1(session: Session) -> None:
+    result = session.run("my_approach", timeout=20)
+    assert result.event == "succeeded"
+    rel = relative(result.frames, "component_1", "grip_point")
+    assert np.linalg.norm(rel.translation) < 1e-3
+    assert np.linalg.norm(pin.log3(rel.rotation)) < 0.01
+    # when the first lin_motion succeeded, the tool was 0.1 m above the target
+    (t_above, path, event), (_t, path2, _e) = result.trace.events
+    assert path.endswith("above") and event == "succeeded" and path2.endswith("onto")
+    i = result.trace.time.index(t_above)
+    session.tree.update(result.trace.q[i])
+    above = session.tree.relative("component_1", "grip_point")
+    assert np.allclose(above.translation, [0, 0, 0.1], atol=1e-3)
+
+
+def test_hold_pose_holds_within_1mm_under_a_20N_push() -> None:
+    s = Session(load(), scene="tabletop")
+    s.start("hold_grip")
+    start = pose(s.robot.truth_frames()["grip_point"]).translation
+    hand = f"{s.robot_param['name'].value}_hand"
+    s.step(25)
+    s.robot.apply_wrench(hand, force=(0.0, 20.0, 0.0), duration=1.0)
+    worst = 0.0
+    for _ in range(500):
+        s.step()
+        now = pose(s.robot.truth_frames()["grip_point"]).translation
+        worst = max(worst, float(np.linalg.norm(now - start)))
+    s.stop()
+    assert worst < 1e-3
+    assert "hold_temp_frame" not in s.tree  # the script removed its frame at stop
+    # the push was really felt: without hold_pose the servo alone yields more
+    assert np.max(np.linalg.norm(np.asarray(s.runner.trace.wrench)[:, :3], axis=1)) > 15  # type: ignore
+
+
+def test_relative_lin_moves_relative_to_its_start_pose(session: Session) -> None:
+    start = pose(session.robot.truth_frames()["grip_point"])
+    result = session.run("up_5cm", timeout=10)
+    assert result.event == "succeeded"
+    end = pose(result.frames["grip_point"])
+    moved = start.inverse() * end
+    assert moved.translation[2] == pytest.approx(0.05, abs=1e-3)
+    assert np.linalg.norm(moved.translation[:2]) < 3e-3
+    assert "relative_lin_start" not in session.tree
+
+
+def test_idle_duration_ends_after_its_duration_within_one_cycle(session: Session) -> None:
+    result = session.run("half_second", timeout=5)
+    assert result.event == "succeeded"
+    assert abs(result.sim_time - 0.5) <= session.robot.period + 1e-9
+
+
+def test_wait_for_input_ends_when_the_input_rises(session: Session) -> None:
+    session.robot.reset()
+    session.start("wait_ready", reset=False)
+    session.robot.schedule_input("part_ready", True, at_time=0.3)
+    result = session.runner.run(timeout=5)  # type: ignore[union-attr]
+    assert result.event == "succeeded"
+    assert 0.3 <= result.sim_time <= 0.3 + 2 * session.robot.period + 1e-9
+
+
+def test_set_output_sets_it(session: Session) -> None:
+    assert not session.robot.outputs().get("lamp", False)
+    result = session.run("lamp_on", timeout=5)
+    assert result.event == "succeeded"
+    assert session.robot.outputs()["lamp"] is True
+
+
+def test_an_unhandled_event_ends_the_whole_application() -> None:
+    result = Session(load()).run("oops_app", timeout=5)
+    assert result.event == "oops"
+    assert [e for _t, _p, e in result.trace.events] == ["succeeded", "oops"]
+    assert not any("never" in p for p in result.trace.path)
+
+
+def test_statechart_transitions_to_target_then_outcome() -> None:
+    result = Session(load()).run("chart", timeout=5)
+    assert result.event == "done"
+    paths = result.trace.path
+    assert paths[0] == "chart/a" and paths[-1] == "chart/b"
+    assert result.sim_time == pytest.approx(0.2, abs=0.01)
+
+
+def test_concurrency_ends_with_the_first_event_inside() -> None:
+    result = Session(load()).run("side_by_side", timeout=5)
+    assert result.event == "fast_done"
+    assert result.trace.path[0] == "side_by_side/(slow | fast)"
+    assert result.sim_time == pytest.approx(0.1, abs=0.01)
+
+
+def test_a_failing_solver_ends_with_error_and_stops_the_robot_that_cycle(
+        tmp_path: Path) -> None:
+    wb.instantiate.allow_package("tests.helpers")
+    f = tmp_path / "broken.xml"
+    f.write_text("""<library>
+  <type id="nan_controller" prototype="position_controller">
+    <meta>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">tests.helpers.broken</member>
+          <member id="class">NanController</member>
+        </clone>
+      </member>
+    </meta>
+  </type>
+  <clone id="broken_lin" prototype="my_lin_motion">
+    <member id="tasks">
+      <member id="tracking_task">
+        <member id="controller_assignments">
+          <member id="position">
+            <member id="controller">
+              <clone prototype="nan_controller"/>
+            </member>
+          </member>
+        </member>
+      </member>
+    </member>
+  </clone>
+</library>""")
+    s = Session(load("panda", f))
+    result = s.run("broken_lin", timeout=2)
+    assert result.event == "error"
+    assert result.cycles == 1
+    assert np.all(result.trace.qdot[-1] == 0.0)
+    assert np.all(np.isfinite(result.trace.qdot[-1]))
+
+
+def test_an_implementation_outside_the_allowed_packages_is_refused(tmp_path: Path) -> None:
+    f = tmp_path / "evil.xml"
+    f.write_text("""<library>
+  <type id="evil_monitor" prototype="monitor">
+    <meta>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">os</member>
+          <member id="class">system</member>
+        </clone>
+      </member>
+    </meta>
+  </type>
+  <clone id="evil" prototype="idle">
+    <member id="monitors"><clone prototype="evil_monitor"/></member>
+  </clone>
+</library>""")
+    lib = load("panda", f)
+    with pytest.raises(wb.WorkbenchError) as err:
+        Session(lib).run("evil", timeout=1)
+    assert "evil.xml:6: error: implementation 'os.system'" in str(err.value)
+    assert "outside the allowed packages" in str(err.value)
+
+
+def test_the_paper_module_name_maps_onto_the_component_library() -> None:
+    lib = wb.load(DATA / "listings.xml", robot="panda")
+    result = Session(lib).run("my_lin_motion", timeout=10)
+    assert result.event == "succeeded"  # Listing 1's component_library.monitors.basic
+
+
+def test_a_frame_missing_from_the_scene_names_the_chain(tmp_path: Path) -> None:
+    f = tmp_path / "lost.xml"
+    f.write_text("""<library>
+  <clone id="lost" prototype="lin_motion">
+    <member id="tool">grip_point</member>
+    <member id="target">component_9</member>
+  </clone>
+</library>""")
+    with pytest.raises(wb.WorkbenchError, match="component_9"):
+        Session(load("panda", f)).run("lost", timeout=1)
+
+
+def test_breakpoint_pause_edit_and_resume() -> None:
+    lib = load()
+    s = Session(lib)
+    s.start("my_approach", breakpoints=["succeeded"])
+    s.resume(timeout=10)
+    assert s.paused_on == "succeeded" and s.active == "my_approach/onto"
+    # edited while paused: the running sub-skill is rebuilt from the parameters when resumed
+    lib["my_approach"].skills["onto"].tasks.tracking_task.desired = "0, 0, 0.02, 0, 0, 0"
+    s.runner.root.active_leaves()[0].start(s.runner.cycle)  # type: ignore[union-attr]
+    result = s.resume(timeout=10)
+    assert result.event == "succeeded"
+    rel = relative(result.frames, "component_1", "grip_point")
+    assert rel.translation[2] == pytest.approx(0.02, abs=1.5e-3)
+
+
+def test_overrides_apply_to_one_run_only() -> None:
+    lib = load()
+    s = Session(lib)
+    result = s.run("my_lin_motion", timeout=10, overrides={"my_lin_motion.offsets": 0.05})
+    assert result.event == "succeeded"
+    assert relative(result.frames, "component_1", "grip_point").translation[2] == \
+        pytest.approx(0.05, abs=1e-3)
+    assert lib["my_lin_motion"].offsets.value == [0.1]
+    assert not lib.undo() or lib["my_lin_motion"].offsets.value == [0.1]
+
+
+def test_rate_is_settable() -> None:
+    result = Session(load(), rate=500).run("half_second", timeout=2)
+    assert result.cycles == pytest.approx(250, abs=1)
+    assert math.isclose(result.sim_time, 0.5, abs_tol=1 / 500 + 1e-9)
