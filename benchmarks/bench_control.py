@@ -7,7 +7,8 @@ A 3-level concurrency on the panda in the tabletop scene, as the paper's
 ``cartesian_tracking``), each skill with its own kinematic loop. A cycle is
 ``Stack.solve(levels, dt, q=q, wrench=w)``: frame-tree update, three loop
 evaluations, the wrench at the feature frame, the controllers, one
-hierarchical QP and the per-level report. 10,000 cycles, each timed, at
+hierarchical QP, and the per-level report kept for reading later (as the
+execution loop runs it; the eager report is timed too). 10,000 cycles, each timed, at
 configurations of a trajectory the stack itself commands (plus noise).
 
 Baselines in the same run: the sequential cascade on the same levels, and one
@@ -97,7 +98,8 @@ def setup() -> tuple[Stack, list[list[Task]], np.ndarray]:
             loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
             param = skill[task_path[0]][task_path[1]]
             levels.append([Task.from_parameter(param, skill=skill, loop=loop)])
-        return Stack.from_robot(lib["robot"], tree), levels, home
+        # as the execution loop runs it: the priority report kept lazily, per cycle
+        return Stack.from_robot(lib["robot"], tree, report="lazy"), levels, home
 
 
 def percentiles(samples: list[float]) -> tuple[float, float]:
@@ -112,7 +114,7 @@ def main() -> None:
     rng = np.random.default_rng(0)
     wrench = np.zeros(6)
     q = home.copy()
-    ours: dict[str, list[float]] = {"hierarchical": [], "sequential": []}
+    ours: dict[str, list[float]] = {"hierarchical": [], "sequential": [], "eager": []}
     mink_times: list[float] = []
     sacrificed = 0
     failures = 0
@@ -122,8 +124,9 @@ def main() -> None:
         wrench[:] = rng.normal(0.0, 1.0, 6)
         wrench[2] -= 4.0
         q_now = q + rng.normal(0.0, 1e-3, 7)
-        for method in ("sequential", "hierarchical"):  # the default last: its q̇ is applied
-            stack.solver.method = method
+        for method in ("sequential", "eager", "hierarchical"):  # the default last: applied
+            stack.solver.method = "sequential" if method == "sequential" else "hierarchical"
+            stack.report = True if method == "eager" else "lazy"
             t0 = clock()
             result = stack.solve(levels, DT, q=q_now, wrench=wrench)
             t1 = clock()
@@ -142,9 +145,12 @@ def main() -> None:
         q = q_now + result.qdot * DT
     hier_med, hier_p99 = percentiles(ours["hierarchical"])
     seq_med, seq_p99 = percentiles(ours["sequential"])
+    eager_med, eager_p99 = percentiles(ours["eager"])
     mink_med, mink_p99 = percentiles(mink_times)
     print(f"control cycle, panda, 3 levels (force z, velocity x, hold 6), {CYCLES} cycles")
     print(f"  hierarchical (DAQP break_points): median {hier_med:7.1f} us, p99 {hier_p99:7.1f} us")
+    print(f"  same, report computed eagerly:    median {eager_med:7.1f} us, "
+          f"p99 {eager_p99:7.1f} us")
     print(f"  sequential (cascade of QPs):      median {seq_med:7.1f} us, p99 {seq_p99:7.1f} us")
     print(f"  mink.solve_ik, weighted (alone):  median {mink_med:7.1f} us, p99 {mink_p99:7.1f} us")
     print(f"  ratio full cycle / mink solve_ik: {hier_med / mink_med:.2f}")
@@ -153,6 +159,7 @@ def main() -> None:
     print(json.dumps({"cycle_median_us": round(hier_med, 1), "cycle_p99_us": round(hier_p99, 1),
                       "ratio_vs_mink": round(hier_med / mink_med, 3),
                       "sequential_median_us": round(seq_med, 1),
+                      "eager_report_median_us": round(eager_med, 1),
                       "mink_median_us": round(mink_med, 1)}))
 
 

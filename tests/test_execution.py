@@ -219,9 +219,8 @@ def test_breakpoint_pause_edit_and_resume() -> None:
     s.start("my_approach", breakpoints=["succeeded"])
     s.resume(timeout=10)
     assert s.paused_on == "succeeded" and s.active == "my_approach/onto"
-    # edited while paused: the running sub-skill is rebuilt from the parameters when resumed
+    # edited while paused: the running sub-skill re-reads its parameters when resumed
     lib["my_approach"].skills["onto"].tasks.tracking_task.desired = "0, 0, 0.02, 0, 0, 0"
-    s.runner.root.active_leaves()[0].start(s.runner.cycle)  # type: ignore[union-attr]
     result = s.resume(timeout=10)
     assert result.event == "succeeded"
     rel = relative(result.frames, "component_1", "grip_point")

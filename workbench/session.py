@@ -12,7 +12,7 @@ Step by step, with a breakpoint on an event, editing while paused::
     s.start("my_approach", breakpoints=["succeeded"])
     s.resume()                     # runs until the first sub-skill succeeds
     lib["my_approach"].offsets = "0, 0, 0.05, 0, 0, 0"   # edited while paused
-    s.resume()                     # the skills started from now on read the edit
+    s.resume()                     # the running skills re-read their parameters
     s.stop()
 
 `overrides` apply edits for one run only (the library is as before afterwards):
@@ -93,15 +93,19 @@ class Session:
         self.breakpoints = set(breakpoints)
         self.runner.start()
         self.paused_on = None
+        self._paused_gen = self.library._gen
         return self.runner
 
     def step(self, cycles: int = 1) -> str | None:
         """Run a number of cycles; returns the final event if the run ended."""
         runner = self._runner()
+        if self._edited_since_pause():
+            runner.refresh()
         for _ in range(cycles):
             event = runner.step()
             if runner.done:
                 return event
+        self._paused_gen = self.library._gen
         return None
 
     def resume(self, timeout: float = 30.0) -> RunResult:
@@ -119,8 +123,15 @@ class Session:
             seen = len(r.trace.events)
             return False
 
+        if self._edited_since_pause():
+            runner.refresh()
         self.paused_on = None
-        return runner.run(timeout, until=hit)
+        result = runner.run(timeout, until=hit)
+        self._paused_gen = self.library._gen
+        return result
+
+    def _edited_since_pause(self) -> bool:
+        return getattr(self, "_paused_gen", self.library._gen) != self.library._gen
 
     def stop(self) -> RunResult:
         """Stop the running skill (scripts clean up) and return what ran."""

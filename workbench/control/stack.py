@@ -46,15 +46,32 @@ from workbench.kinematics.frames import FrameTree
 
 @dataclass(slots=True)
 class SolveResult:
-    """What one cycle commands, and why."""
+    """What one cycle commands, and why.
+
+    ``levels`` (the per-level report) is computed when first read, from the
+    rows kept with the result: the loop pays only for copying them, and a
+    trace or viewer that reads the report gets the same figures as an eager one.
+    """
 
     qdot: np.ndarray
     """Arm joint velocities (rad/s), order of the tree's joints; zeros when not ok."""
     ok: bool
     status: str
     """``"optimal"``, or what failed (the coordination layer raises ``error``)."""
-    levels: list[LevelReport] = field(default_factory=list)
-    """Per task level, highest first (see `LevelReport`)."""
+    _levels: list[LevelReport] | None = None
+    _pending: tuple[Any, ...] | None = field(default=None, repr=False)
+
+    @property
+    def levels(self) -> list[LevelReport]:
+        """Per task level, highest first (see `LevelReport`)."""
+        if self._levels is None:
+            if self._pending is None:
+                self._levels = []
+            else:
+                solver, jacobians, velocities, names = self._pending
+                self._levels = solver._report(jacobians, velocities, self.qdot, names)
+                self._pending = None
+        return self._levels
 
 
 class Stack:
@@ -69,13 +86,15 @@ class Stack:
             ``"sequential"`` (a cascade of QPs); see `workbench.control.solver`.
         limit_gain: the fraction in (0, 1] of the distance to a position
             limit one cycle may cover (mink's `ConfigurationLimit` gain).
-        report: compute the per-level report (rank needs one SVD per level).
+        report: ``True`` computes the per-level report every cycle (rank needs
+            an SVD per level), ``"lazy"`` when a result's ``levels`` is first
+            read, ``False`` never.
     """
 
     def __init__(self, tree: FrameTree, lower: Sequence[float], upper: Sequence[float],
                  velocity_limit: Sequence[float], *, sensor_frame: str | None = None,
                  method: str = "hierarchical", limit_gain: float = 0.95,
-                 tolerance: float = 1e-6, report: bool = True) -> None:
+                 tolerance: float = 1e-6, report: bool | str = True) -> None:
         n = tree.n_joints
         self.tree = tree
         self.lower = _vector("position_lower", lower, n)
@@ -174,10 +193,16 @@ class Stack:
                 velocities.append(np.concatenate([t.velocity for t in level]))
             names.append(tuple(t.name for t in level))
         lower, upper = self.velocity_bounds(dt)
+        eager = self.report is True
         qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
-                                                      names, self.report)
+                                                      names, eager)
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
-        return SolveResult(qdot, ok, text, reports)
+        if eager or not ok or not self.report:
+            return SolveResult(qdot, ok, text, reports)
+        # "lazy": keep copies of this cycle's rows for a report computed when read
+        pending = (self.solver, [j.copy() for j in jacobians], [v.copy() for v in velocities],
+                   names)
+        return SolveResult(qdot, ok, text, None, pending)
 
 
 def _vector(name: str, values: Sequence[float], n: int) -> np.ndarray:

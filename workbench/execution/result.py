@@ -11,7 +11,8 @@ import numpy as np
 @dataclass
 class Trace:
     """Per control cycle: time, active skill path, q, commanded q̇, tared wrench,
-    task errors, and the events raised (``(time, skill path, event)``)."""
+    task errors, the solve (`levels(i)`: the priority stack's report), and the
+    events raised (``(time, skill path, event)``)."""
 
     time: list[float] = field(default_factory=list)
     path: list[str] = field(default_factory=list)
@@ -19,18 +20,23 @@ class Trace:
     qdot: list[np.ndarray] = field(default_factory=list)
     wrench: list[np.ndarray] = field(default_factory=list)
     errors: list[dict[str, float]] = field(default_factory=list)
-    levels: list[list[Any]] = field(default_factory=list)
+    solves: list[Any] = field(default_factory=list)
     events: list[tuple[float, str, str]] = field(default_factory=list)
 
     def append(self, time: float, path: str, q: np.ndarray, qdot: np.ndarray,
-               wrench: np.ndarray, errors: dict[str, float], levels: list[Any]) -> None:
+               wrench: np.ndarray, errors: dict[str, float], solve: Any) -> None:
         self.time.append(time)
         self.path.append(path)
         self.q.append(q.copy())
         self.qdot.append(qdot.copy())
         self.wrench.append(wrench.copy())
         self.errors.append(errors)
-        self.levels.append(levels)
+        self.solves.append(solve)
+
+    def levels(self, i: int) -> list[Any]:
+        """The priority stack's report of cycle `i`: per level, tasks, residual, rank,
+        whether it was sacrificed (computed when first asked for)."""
+        return self.solves[i].levels
 
     def __len__(self) -> int:
         return len(self.time)

@@ -42,7 +42,7 @@ class Runner:
 
     def __init__(self, skill: Parameter, robot_param: Parameter, robot: RobotInterface,
                  tree: FrameTree, *, method: str = "hierarchical", record: bool = True,
-                 report_levels: bool = False) -> None:
+                 report_levels: bool | str = "lazy") -> None:
         from ..control.stack import Stack
 
         self.robot = robot
@@ -60,9 +60,15 @@ class Runner:
         self.time = 0.0
         self.observers: list[Observer] = []
         self.last_qdot = np.zeros(tree.n_joints)
-        self.last_levels: list[Any] = []
+        self.last_result: Any = None
         self.wall = 0.0
+        self.timing = dict.fromkeys(("robot", "evaluate", "coordination", "solve"), 0.0)
+        """Wall seconds per part of the cycle: robot I/O and physics, skill evaluation
+        (loops, tasks, controllers), coordination (monitors, events, trace), solve."""
         self._zero = np.zeros(tree.n_joints)
+        self._order: list[tuple[Skill, Any]] | None = None
+        self._levels: list[list[Any]] = []
+        self._path = ""
 
     # ------------------------------------------------------------------ loop
     def start(self) -> None:
@@ -73,12 +79,14 @@ class Runner:
         self.cycle = Cycle(time=0.0, dt=self.dt, index=0, state=state, tree=self.tree,
                            robot=self.robot, tare=state.wrench.copy())
         self.root.start(self.cycle)
+        self._order = None
 
     def step(self) -> str | None:
         """One control cycle; returns the event the root ended with, if it did."""
         if self.done:
             return self.event
-        t0 = _time.perf_counter()
+        clock = _time.perf_counter
+        t0 = clock()
         if self.cycle is None:
             self.start()
         cycle = self.cycle
@@ -87,12 +95,19 @@ class Runner:
         cycle.state = state
         cycle.time = self.time
         cycle.index = self.cycles
+        t1 = clock()
         self.tree.update(state.q)
         self.root.step(cycle)
+        t2 = clock()
         found = self.root.check(cycle)
-        order = self.root.task_order()
-        levels = [[task] for _skill, task in order]
-        result = self.stack.solve(levels, self.dt, update=False)
+        if self._order is None:  # the active skills changed: new priority order
+            self._order = self.root.task_order()
+            self._levels = [[task] for _skill, task in self._order]
+            self._path = self.root.active_path()
+        order = self._order
+        t3 = clock()
+        result = self.stack.solve(self._levels, self.dt, update=False)
+        t4 = clock()
         qdot = result.qdot
         if not result.ok:
             qdot = self._zero
@@ -101,29 +116,48 @@ class Runner:
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
         self.last_qdot = qdot
-        self.last_levels = result.levels
+        self.last_result = result
         if self.record:
             errors: dict[str, float] = {}
             for _s, task in order:
                 errors.update(task.errors)
-            self.trace.append(self.time, self.root.active_path(), state.q, qdot,
-                              cycle.wrench, errors, result.levels)
+            self.trace.append(self.time, self._path, state.q, qdot, cycle.wrench, errors,
+                              result)
         if found is not None:
             source, event = found
             self.trace.events.append((self.time, source.path, event))
             final = dispatch(source, event, cycle)
+            self._order = None
             if final is not None:
                 self.root.stop(cycle)
                 self.robot.command(self._zero)
                 self.event = final
                 self.done = True
+        t5 = clock()
         self.robot.wait_cycle()
         self.cycles += 1
         self.time += self.dt
-        self.wall += _time.perf_counter() - t0
+        t6 = clock()
+        timing = self.timing
+        timing["robot"] += (t1 - t0) + (t6 - t5)
+        timing["evaluate"] += t2 - t1
+        timing["coordination"] += (t3 - t2) + (t5 - t4)
+        timing["solve"] += t4 - t3
+        self.wall += t6 - t0
         for observer in self.observers:
             observer(self)
         return self.event if self.done else None
+
+    def refresh(self) -> None:
+        """Re-read the parameters of the running skills (after edits while paused):
+        their loops and tasks are rebuilt; scripts and monitors keep their state."""
+        if self.cycle is None or self.done:
+            return
+        for skill in self.root.walk():
+            if skill.active:
+                skill._make_loops_and_tasks()
+                skill.evaluate(self.cycle)
+        self._order = None
 
     def stop(self) -> None:
         """Stop the running skills now (scripts clean up), command zero velocity."""
