@@ -72,6 +72,7 @@ class Chain:
         self.coordinate_type = coordinate_type
         self.name = name
         self.where = where
+        self.frame_where: dict[str, str | None] = {}  # where base/tip were given, if known
 
     @property
     def is_feature(self) -> bool:

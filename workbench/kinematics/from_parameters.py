@@ -42,7 +42,11 @@ def chain_from_parameters(param: Any) -> chains.Chain:
     kwargs: dict[str, Any] = {"name": label, "where": where}
     if issubclass(cls, chains.JointChain) and "joints" in param:
         kwargs["joints"] = param["joints"].value
-    return cls(values["base"], values["tip"], coordinate_type or "object", **kwargs)
+    chain = cls(values["base"], values["tip"], coordinate_type or "object", **kwargs)
+    # where each frame name was given (a user's <member id="tool">, not the library's
+    # reference to it), so a misspelled frame is reported at the user's line
+    chain.frame_where = {key: param[key]._resolved().where or where for key in ("base", "tip")}
+    return chain
 
 
 def loop_from_parameters(tree: FrameTree, param: Any) -> KinematicLoop:

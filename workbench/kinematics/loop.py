@@ -104,8 +104,10 @@ class KinematicLoop:
                 try:
                     self.tree.check(frame)
                 except WorkbenchError as err:
+                    given = getattr(chain, "frame_where", {}).get(role, chain.where)
+                    via = f" (in chain at {chain.where})" if given != chain.where else ""
                     problems.append(WorkbenchError(f"chain {chain.label!r} {role}: "
-                                                   f"{err.message}", where=chain.where))
+                                                   f"{err.message}{via}", where=given))
         if problems:
             raise WorkbenchError.several(problems)
 
