@@ -212,8 +212,8 @@ def test_a_frame_missing_from_the_scene_names_the_chain(tmp_path: Path) -> None:
     with pytest.raises(wb.WorkbenchError) as err:
         Session(load("panda", f)).run("lost", timeout=1)
     # named at the user's line that gave the frame, with the library's chain
-    assert "lost.xml:4: error: chain 'ch_target' tip: unknown frame 'component_9'" in \
-        str(err.value)
+    assert ("lost.xml:4: error: chains 'ch_target' tip, 'ch_feature' base: unknown frame "
+            "'component_9'") in str(err.value)
     assert "(in chain at skills/library/cartesian.xml:" in str(err.value)
 
 

@@ -64,6 +64,7 @@ def test_undefined_frames_are_reported_at_each_chain(library, tree):
 
 def test_a_misspelled_frame_is_named_with_its_chain_and_a_suggestion(library, tree):
     mine = library["cartesian"].clone("typo", tool="grip_pont", target="component_1")
-    with pytest.raises(wb.WorkbenchError, match=r"chain 'ch_feature' tip: unknown frame "
-                                                r"'grip_pont' \(did you mean 'grip_point'"):
+    with pytest.raises(wb.WorkbenchError, match=r"chains 'ch_tool' tip, 'ch_feature' tip: "
+                                                r"unknown frame 'grip_pont' \(did you mean "
+                                                r"'grip_point'"):
         loop_from_parameters(tree, mine["kinematic_elements"][0])

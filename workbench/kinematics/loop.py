@@ -97,7 +97,9 @@ class KinematicLoop:
     # -- validation -----------------------------------------------------------
 
     def _check_frames(self) -> None:
-        problems = []
+        # one problem per misspelled name and place: a frame given once (a skill's
+        # `target`) and used by two chains is one mistake, reported once
+        problems: dict[tuple[str | None, str], tuple[list[str], WorkbenchError]] = {}
         for chain in self.robot_chains + self.feature_chains:
             for role in ("base", "tip"):
                 frame = getattr(chain, role)
@@ -106,10 +108,17 @@ class KinematicLoop:
                 except WorkbenchError as err:
                     given = getattr(chain, "frame_where", {}).get(role, chain.where)
                     via = f" (in chain at {chain.where})" if given != chain.where else ""
-                    problems.append(WorkbenchError(f"chain {chain.label!r} {role}: "
-                                                   f"{err.message}{via}", where=given))
+                    key = (given, frame)
+                    if key in problems:
+                        problems[key][0].append(f"{chain.label!r} {role}")
+                        continue
+                    problems[key] = ([f"{chain.label!r} {role}"], WorkbenchError(
+                        f"{err.message}{via}", where=given))
         if problems:
-            raise WorkbenchError.several(problems)
+            raise WorkbenchError.several([
+                WorkbenchError(f"chain{'s' if len(uses) > 1 else ''} {', '.join(uses)}: "
+                               f"{err.message}", err.where)
+                for uses, err in problems.values()])
 
     def _check_connected(self) -> None:
         if not self.robot_chains or not self.feature_chains:

@@ -1,0 +1,128 @@
+"""The command line as a user types it (DESIGN §11)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import DATA
+
+
+def workbench(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "workbench", *args], capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_run_json_reports_event_frames_bodies_and_peak_wrench() -> None:
+    proc = workbench("run", str(DATA / "usage.xml"), "--skill", "my_lin_motion", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    assert set(out) == {"event", "sim_time", "cycles", "frames", "bodies", "max_wrench"}
+    assert out["event"] == "succeeded" and out["cycles"] > 10
+    assert {"grip_point", "component_1", "component_2", "robot.ee_link"} <= set(out["frames"])
+    assert set(out["bodies"]) == {"component_1"}
+    for pose in (*out["frames"].values(), *out["bodies"].values()):
+        assert len(pose["pos"]) == 3 and len(pose["quat"]) == 4
+    grip, part = out["frames"]["grip_point"]["pos"], out["frames"]["component_1"]["pos"]
+    assert grip[2] - part[2] == pytest.approx(0.1, abs=1e-3)
+    assert set(out["max_wrench"]) == {"force", "torque"}
+
+
+def test_run_defaults_to_the_files_last_skill_and_perturbs_a_body(tmp_path: Path) -> None:
+    proc = workbench("run", str(DATA / "usage.xml"), "--json",
+                     "--perturb", "component_1=0.02,0,0")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    # my_approach is the file's last skill: it ends at the taught (nominal) frame
+    assert out["frames"]["component_1"]["pos"] == pytest.approx([0.5, -0.15, 0.015])
+    assert out["bodies"]["component_1"]["pos"][0] == pytest.approx(0.52, abs=2e-3)
+
+
+def test_run_timeout_exits_1(tmp_path: Path) -> None:
+    f = tmp_path / "forever.xml"
+    f.write_text('<library><clone id="forever" prototype="idle"/></library>')
+    proc = workbench("run", str(f), "--timeout", "0.2")
+    assert proc.returncode == 1
+    assert "timed out" in proc.stdout
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--skill", "nope"], "unknown skill 'nope'"),
+    (["--scene", "moon"], "unknown scene 'moon' (known: "),
+    (["--robot", "kuka"], "unknown robot 'kuka' (known: panda, ur5e)"),
+    (["--perturb", "ghost=0,0,0"], "scene 'tabletop' has no body 'ghost'"),
+    (["--perturb", "component_1=1,2"], "expected BODY=dx,dy,dz"),
+    (["--rate", "5000"], "100-1000 Hz"),
+])
+def test_run_bad_input_exits_2_with_one_line(args: list[str], message: str) -> None:
+    proc = workbench("run", str(DATA / "usage.xml"), *args)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0] and "Traceback" not in proc.stderr
+
+
+def test_run_a_frame_missing_from_the_scene_exits_2(tmp_path: Path) -> None:
+    f = tmp_path / "lost.xml"
+    f.write_text('<library><clone id="lost" prototype="lin_motion">\n'
+                 '<member id="tool">grip_point</member>\n'
+                 '<member id="target">hole</member></clone></library>')
+    proc = workbench("run", str(f))
+    assert proc.returncode == 2
+    assert "lost.xml:3: error: chains 'ch_target' tip, 'ch_feature' base: unknown frame 'hole'" \
+        in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+    # the same skill runs in the scene that has the frame
+    ok = workbench("run", str(f), "--scene", "peg_in_hole", "--timeout", "0.1")
+    assert ok.returncode in (0, 1) and "unknown frame" not in ok.stderr
+
+
+def test_run_an_implementation_outside_the_allowed_packages_exits_2(tmp_path: Path) -> None:
+    f = tmp_path / "evil.xml"
+    f.write_text("""<library>
+  <type id="evil_script" prototype="script">
+    <meta><member id="implementation"><clone prototype="python">
+      <member id="module">subprocess</member><member id="class">Popen</member>
+    </clone></member></meta>
+  </type>
+  <clone id="evil" prototype="idle">
+    <member id="scripts"><clone prototype="evil_script"/></member>
+  </clone>
+</library>""")
+    proc = workbench("run", str(f))
+    assert proc.returncode == 2
+    assert "evil.xml:4: error: implementation 'subprocess.Popen'" in proc.stderr
+    assert "outside the allowed packages" in proc.stderr
+
+
+def test_show_prints_the_resolved_tree_with_provenance() -> None:
+    proc = workbench("show", str(DATA / "usage.xml"), "--skill", "my_lin_motion")
+    assert proc.returncode == 0, proc.stderr
+    assert "coordinates → axes = ['z']    # " in proc.stdout
+    assert "usage.xml:7 (my_lin_motion)" in proc.stdout
+    js = workbench("show", str(DATA / "usage.xml"), "--skill", "my_lin_motion", "--json")
+    tree = json.loads(js.stdout)
+    monitors = next(c for c in tree["children"] if c["id"] == "monitors")
+    coords = next(c for c in monitors["children"][0]["children"] if c["id"] == "coordinates")
+    assert coords["value"] == ["z"] and coords["reference"] == "axes"
+    assert coords["source"]["prototype"] == "my_lin_motion"
+
+
+def test_export_writes_only_what_the_skill_states(tmp_path: Path) -> None:
+    out = tmp_path / "out.xml"
+    proc = workbench("export", str(DATA / "usage.xml"), "--skill", "my_lin_motion", "-o",
+                     str(out))
+    assert proc.returncode == 0, proc.stderr
+    text = out.read_text()
+    assert text.count("<member") == 4 and 'prototype="lin_motion"' in text
+    again = workbench("check", str(out))
+    assert again.returncode == 0, again.stderr
+
+
+def test_check_of_the_whole_library_passes() -> None:
+    proc = workbench("check", "skills")
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("ok: ")
