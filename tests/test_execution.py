@@ -246,3 +246,18 @@ def test_rate_is_settable() -> None:
     result = Session(load(), rate=500).run("half_second", timeout=2)
     assert result.cycles == pytest.approx(250, abs=1)
     assert math.isclose(result.sim_time, 0.5, abs_tol=1 / 500 + 1e-9)
+
+
+def test_a_required_parameter_left_undefined_is_named_before_the_run(tmp_path: Path) -> None:
+    f = tmp_path / "half.xml"
+    f.write_text('<library>\n<clone id="half" prototype="lin_motion">\n'
+                 '  <member id="target">component_1</member>\n</clone>\n</library>')
+    with pytest.raises(wb.WorkbenchError) as err:
+        Session(load("panda", f)).run("half", timeout=1)
+    assert "'half.tool' is required but undefined" in str(err.value)
+    assert "skills/library/cartesian.xml:" in str(err.value)
+
+
+def test_only_skills_run() -> None:
+    with pytest.raises(wb.WorkbenchError, match="is a monitor, not a skill"):
+        Session(load()).run("duration_monitor")

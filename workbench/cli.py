@@ -30,10 +30,12 @@ def _library(files: list[str], robot: str | None) -> Library:
 
 
 def _default_skill(lib: Library, file: str) -> str:
+    """The file's last top-level skill (or, for export/show, its last parameter)."""
     ids = lib.ids(file)
     if not ids:
         raise WorkbenchError(f"{file} defines no top-level parameter")
-    return ids[-1]
+    skills = [i for i in ids if lib[i].is_a("skill")]
+    return (skills or ids)[-1]
 
 
 def _skill(lib: Library, file: str, skill: str | None) -> Parameter:

@@ -81,7 +81,15 @@ class Session:
     def start(self, skill: str | Parameter, breakpoints: Iterable[str] = (),
               reset: bool = True) -> Runner:
         """Build the skill and start it (paused before its first cycle)."""
+        from .model.validate import missing_required
+
         param = self.library[skill] if isinstance(skill, str) else skill
+        if not param.is_a("skill"):
+            raise WorkbenchError(f"'{param.path}' is a {param.prototype}, not a skill",
+                                 param.where)
+        missing = missing_required(param)
+        if missing:
+            raise WorkbenchError.several(missing)
         if self.runner is not None and not self.runner.done:
             self.runner.stop()
         if reset:

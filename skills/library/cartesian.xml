@@ -1,8 +1,18 @@
 <library>
   <!-- Skills with Cartesian feature coordinates (paper, Listings 2-5). -->
   <clone id="cartesian" prototype="skill">
-    <clone id="tool" prototype="frame"/>
-    <clone id="target" prototype="frame"/>
+    <type id="tool" prototype="frame">
+      <meta>
+        <member id="description">The tool frame that is moved (e.g. grip_point)</member>
+        <member id="visibility">required</member>
+      </meta>
+    </type>
+    <type id="target" prototype="frame">
+      <meta>
+        <member id="description">The frame the tool is positioned relative to</member>
+        <member id="visibility">required</member>
+      </meta>
+    </type>
 
     <member id="kinematic_elements">
       <clone prototype="kinematic_loop">

@@ -37,7 +37,7 @@ Key = str | int
 _API = frozenset({
     "value", "id", "path", "kind", "where", "prototype", "meta", "clone", "explain", "diff",
     "to_xml", "keys", "items", "is_reference", "reference_id", "library", "content",
-    "is_defined", "children", "get", "undefined",
+    "is_defined", "children", "get", "undefined", "is_a",
 })
 
 
@@ -292,6 +292,11 @@ class Parameter:
             return [self._child(i).value for i in range(len(self._list_items()))]
         content = self._child_or_none(NESTED_SLOT)
         return content.value if content is not None else None
+
+    def is_a(self, prototype: str) -> bool:
+        """Whether this parameter derives from the global `prototype` (``p.is_a("skill")``)."""
+        want = self._lib._globals.get(prototype)
+        return want is not None and any(layer is want for layer in self._resolved()._layers())
 
     def keys(self) -> list[str]:
         """Ids of the children (dictionary) or of the items that have one (list)."""

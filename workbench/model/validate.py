@@ -234,3 +234,34 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                         seen.add(key)
                         problems.append(p)
     return problems
+
+
+def missing_required(view: Parameter) -> list[WorkbenchError]:
+    """Basic parameters below `view` that must be defined before a run but are not
+    (``meta.restrictions.required`` true, or ``meta.visibility`` ``required``)."""
+    problems: list[WorkbenchError] = []
+    stack: list[Parameter] = [view]
+    while stack:
+        v = stack.pop()
+        if v._ref_node() is not None:
+            target = v._resolved()
+            kind = target._kind()
+            if kind is not None and is_basic(kind):
+                _required(v, target, problems)
+            continue
+        kind = inh.kind_of(v._layers())
+        if kind in ("dictionary", "list", "nested"):
+            stack.extend(reversed(list(v)))
+        elif kind is not None:
+            _required(v, v, problems)
+    return problems
+
+
+def _required(slot: Parameter, target: Parameter, problems: list[WorkbenchError]) -> None:
+    meta = slot.meta
+    if not (meta["restrictions"]["required"].value or meta["visibility"].value == "required"):
+        return
+    if target.value is None:
+        problems.append(WorkbenchError(f"'{slot.path}' is required but undefined "
+                                       f"(declared at {slot.explain().steps[-1].where})",
+                                       target.where))
