@@ -94,9 +94,13 @@ def test_listing3_as_printed_names_its_file_and_line() -> None:
     assert 80 <= line <= 84
 
 
-def test_listings_load_with_the_default_robot_and_check_strictly() -> None:
-    lib = wb.load(DATA / "listings.xml", robot="panda")
+@pytest.mark.parametrize("robot", ["panda", "ur5e"])
+def test_listing2_resolves_against_either_robot_unchanged(robot: str) -> None:
+    lib = wb.load(DATA / "listings.xml", robot=robot)
     assert lib.check() == []
     loop = lib["my_lin_motion"].kinematic_elements[0]
-    assert loop.robot_chains[0].base.value == "panda_link0"
+    base = {"panda": "panda_link0", "ur5e": "ur5e_base"}[robot]
+    assert loop.robot_chains[0].base.value == base
+    assert loop.robot_chains[0].tip.value == f"{robot}_flange"
     assert loop.robot_chains.ch_tool.base.value == lib["robot"].ee_link.value
+    assert len(loop.robot_chains[0].joints.value) == {"panda": 7, "ur5e": 6}[robot]
