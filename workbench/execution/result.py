@@ -74,6 +74,11 @@ class RunResult:
     def realtime_factor(self) -> float:
         return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
 
+    def plot(self, coordinates: list[str] | None = None) -> Any:
+        """Task errors, force and q̇ over time with the events marked (a matplotlib figure)."""
+        from .plot import plot_run
+        return plot_run(self, coordinates)
+
     def to_json(self) -> dict[str, Any]:
         """The ``workbench run --json`` object (DESIGN §11)."""
         return {"event": self.event, "sim_time": round(self.sim_time, 6), "cycles": self.cycles,
