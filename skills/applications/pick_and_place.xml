@@ -4,13 +4,13 @@
        workbench run skills/applications/pick_and_place.xml, scene tabletop. -->
   <clone id="pick_and_place" prototype="sequence_skill">
     <meta>
-      <member id="description">Picks the part at `pick` from above, lifts it by `lift` (m), carries it above `place`, sets it down, releases it and retreats</member>
+      <member id="description">Picks the part at `pick` from above, lifts it by `lift` (offsets from the grasp pose, tool frame z up), carries it above `place`, sets it down, releases it and retreats</member>
     </meta>
     <clone id="tool" prototype="frame">grip_point</clone>
     <clone id="pick" prototype="frame">component_1</clone>
     <clone id="place" prototype="frame">component_2</clone>
     <clone id="above" prototype="float_csv">0, 0, 0.1, 0, 0, 0</clone>
-    <clone id="lift" prototype="float_csv">0.1</clone>
+    <clone id="lift" prototype="float_csv">0, 0, 0.1, 0, 0, 0</clone>
 
     <member id="skills">
       <clone id="open" prototype="open_gripper"/>
@@ -22,7 +22,6 @@
       <clone id="grasp" prototype="close_gripper"/>
       <clone id="lift_part" prototype="relative_lin">
         <member id="tool" reference_id="tool"/>
-        <member id="axes">z</member>
         <member id="offsets" reference_id="lift"/>
       </clone>
       <clone id="carry" prototype="approach">
@@ -33,7 +32,6 @@
       <clone id="release" prototype="open_gripper"/>
       <clone id="retreat" prototype="relative_lin">
         <member id="tool" reference_id="tool"/>
-        <member id="axes">z</member>
         <member id="offsets" reference_id="lift"/>
       </clone>
     </member>
