@@ -41,7 +41,7 @@ SKILLS = """<library>
       </clone>
     </member>
   </clone>
-  <clone id="slide" prototype="cartesian">
+  <clone id="feed_and_press" prototype="cartesian">
     <member id="tool">grip_point</member>
     <member id="target">component_1</member>
     <member id="tasks">
@@ -153,7 +153,7 @@ def test_position_controller_is_proportional_and_bounded():
 
 
 def test_velocity_feedforward_task_commands_its_velocity(library, tree):
-    skill = library["slide"]
+    skill = library["feed_and_press"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     task = Task.from_parameter(skill["tasks"]["slide_task"], skill=skill, loop=loop)
     task.update(loop.evaluate(), 0.004)
