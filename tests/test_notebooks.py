@@ -116,3 +116,78 @@ def test_01_listing_3_as_printed_names_file_and_line(nb01):
     out = output_of(nb01, "listings_as_printed.xml")
     assert "listings_as_printed.xml:82: error: malformed XML" in out
     assert out.strip().endswith("True")
+
+
+NB02 = "02_running_skills.py"
+
+
+@pytest.fixture(scope="module")
+def nb02():
+    return executed(NB02)
+
+
+def height(out: str, label: str) -> float:
+    """The number after `label` in a notebook's output, e.g. ``ending height: 0.0208 m``."""
+    for line in out.splitlines():
+        if line.startswith(label):
+            return float(line[len(label):].split()[0])
+    raise AssertionError(f"no line starting with {label!r} in {out!r}")
+
+
+def test_02_my_lin_motion_succeeds_10cm_above_component_1(nb02):
+    out = output_of(nb02, 'print("event:   ", result.event)')
+    assert out.startswith("event:    succeeded\n")
+    assert height(output_of(nb02, "def tool_in_part("), "height above the part:") == \
+        pytest.approx(0.1, abs=1e-3)
+
+
+def test_02_the_plot_is_shown_once_and_small(nb02):
+    cell = next(c for c in nb02.cells if c.cell_type == "code" and "result.plot(" in c.source)
+    images = [o for o in cell.outputs if "image/png" in o.get("data", {})]
+    assert len(images) == 1
+    assert "Figure size 600x400" in images[0].data["text/plain"]
+
+
+def test_02_my_approach_raises_succeeded_in_above_then_onto(nb02):
+    lines = output_of(nb02, "for when, skill, event in result.trace.events").splitlines()
+    assert [line.split()[2:] for line in lines] == [
+        ["my_approach.skills.above", "succeeded"], ["my_approach.skills.onto", "succeeded"]]
+    assert output_of(nb02, "print(list(dict.fromkeys(result.trace.path)))").strip() == (
+        "['my_approach/above', 'my_approach/onto']")
+
+
+def test_02_breakpoint_pauses_in_onto_and_the_edit_changes_the_ending_height(nb02):
+    assert output_of(nb02, 's.start("my_approach"').strip() == "before: my_approach/above"
+    out = output_of(nb02, "paused = s.resume(")
+    assert "paused on: succeeded" in out
+    assert out.strip().endswith("active:    my_approach/onto")
+    out = output_of(nb02, "result = s.resume(")
+    assert out.startswith("succeeded ")
+    assert height(out, "ending height:") == pytest.approx(0.02, abs=1.5e-3)
+
+
+def test_02_overrides_apply_to_one_run_only(nb02):
+    out = output_of(nb02, "overrides={")
+    assert out.startswith("succeeded ")
+    assert height(out.split(" ", 1)[1], "height:") == pytest.approx(0.05, abs=1e-3)
+    assert output_of(nb02, 'print(lib["my_lin_motion"].offsets.value)').strip() == "[0.1]"
+
+
+def test_02_hold_pose_deviates_less_than_1mm_under_the_push(nb02):
+    assert height(output_of(nb02, "s.robot.apply_wrench("), "largest deviation:") < 1.0
+    out = output_of(nb02, "peak force at the sensor")
+    assert height(out, "peak force at the sensor:") > 15
+    assert out.strip().endswith("False")  # the temporary frame is gone
+
+
+def test_02_the_same_xml_runs_on_the_ur5e(nb02):
+    out = output_of(nb02, 'robot="ur5e"')
+    assert out.startswith("<Session ur5e in tabletop: idle> succeeded")
+    assert height(out.splitlines()[1], "height above the part:") == pytest.approx(0.1, abs=1e-3)
+
+
+def test_02_priority_report_of_one_cycle(nb02):
+    out = output_of(nb02, "result_ur.trace.levels(i)")
+    assert "LevelReport(level=1, tasks=('tracking_task',), rows=1, rank=1," in out
+    assert "sacrificed=False" in out
+    assert "rows=6, rank=6" in output_of(nb02, "held.trace.levels(")
