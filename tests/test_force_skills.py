@@ -172,7 +172,21 @@ def test_slide_moves_along_x_keeping_the_contact_force(lib: wb.Library) -> None:
     w = np.asarray(result.trace.wrench)
     sliding = np.array(["along" in p for p in result.trace.path])
     late = sliding & (t > t[sliding][0] + 1.0)
+    # on average 5 N (the contact chatters, see the xfail below)
     assert np.abs(w[late, 2]).mean() == pytest.approx(5.0, rel=0.15)
     rel = pose(result.frames["component_2"]).inverse() * pose(result.frames["grip_point"])
     assert rel.translation[0] == pytest.approx(0.03, abs=0.005)   # 3 s at 10 mm/s
     assert abs(rel.translation[1]) < 0.002
+
+
+@pytest.mark.xfail(strict=True, reason="known: sliding the open fingertips on the table "
+                   "(friction 0.8) chatters: contact is lost and regained every ~0.1-0.3 s "
+                   "(|fz| 0..20 N around the 5 N asked), with gains 0.002 and 0.0005 alike")
+def test_slide_keeps_the_contact_continuously(lib: wb.Library) -> None:
+    s = Session(lib, scene="tabletop")
+    result = s.run("slide_on_table", timeout=20)
+    t = np.asarray(result.trace.time)
+    w = np.asarray(result.trace.wrench)
+    sliding = np.array(["along" in p for p in result.trace.path])
+    late = sliding & (t > t[sliding][0] + 1.0)
+    assert (np.abs(w[late, 2]) > 1.0).mean() > 0.9
