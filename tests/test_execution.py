@@ -261,3 +261,11 @@ def test_a_required_parameter_left_undefined_is_named_before_the_run(tmp_path: P
 def test_only_skills_run() -> None:
     with pytest.raises(wb.WorkbenchError, match="is a monitor, not a skill"):
         Session(load()).run("duration_monitor")
+
+
+def test_commanded_velocity_respects_the_acceleration_limits(session: Session) -> None:
+    result = session.run("my_approach", timeout=20)
+    qdot = np.asarray(result.trace.qdot)
+    steps = np.abs(np.diff(np.vstack([np.zeros(qdot.shape[1]), qdot]), axis=0))
+    limit = np.asarray(session.robot_param["acceleration_limit"].value) * session.robot.period
+    assert np.all(steps[:-1] <= limit + 1e-9)  # the last cycle stops: zero at once

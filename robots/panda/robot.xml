@@ -14,6 +14,7 @@
     <member id="position_upper">2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973</member>
     <member id="velocity_limit">2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61</member>
     <member id="effort_limit">87, 87, 87, 87, 12, 12, 12</member>
+    <member id="acceleration_limit">15, 7.5, 10, 12.5, 15, 20, 20</member>
     <member id="sensor">
       <member id="site">ft_site</member>
       <member id="force">ft_force</member>

@@ -14,6 +14,7 @@
     <member id="position_upper">6.2832, 6.2832, 3.1416, 6.2832, 6.2832, 6.2832</member>
     <member id="velocity_limit">3.1416, 3.1416, 3.1416, 3.1416, 3.1416, 3.1416</member>
     <member id="effort_limit">150, 150, 150, 28, 28, 28</member>
+    <member id="acceleration_limit">10, 10, 10, 15, 15, 15</member>
     <member id="sensor">
       <member id="site">ft_site</member>
       <member id="force">ft_force</member>

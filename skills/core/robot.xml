@@ -17,6 +17,11 @@
       <clone id="position_upper" prototype="float_csv"/>
       <clone id="velocity_limit" prototype="float_csv"/>
       <clone id="effort_limit" prototype="float_csv"/>
+      <type id="acceleration_limit" prototype="float_csv">
+        <meta>
+          <member id="description">Joint acceleration bounds (rad/s²) on the commanded joint velocity (undefined: none)</member>
+        </meta>
+      </type>
       <type id="sensor" prototype="dictionary">
         <meta><member id="description">The wrist force/torque sensor: its site and MuJoCo sensor names</member></meta>
         <data>

@@ -6,8 +6,7 @@
 
   <clone id="up_5cm" prototype="relative_lin">
     <member id="tool">grip_point</member>
-    <member id="axes">z</member>
-    <member id="offsets">0.05</member>
+    <member id="offsets">0, 0, 0.05, 0, 0, 0</member>
   </clone>
 
   <clone id="half_second" prototype="idle_duration">

@@ -81,6 +81,8 @@ class Stack:
         tree: the controller's frame tree (its joints are the q̇ components).
         lower, upper: joint position limits (rad), one per arm joint.
         velocity_limit: joint velocity bounds (rad/s), one per arm joint.
+        acceleration_limit: joint acceleration bounds (rad/s²): each solve's
+            q̇ stays within a·dt of the previous one (None: no bound).
         sensor_frame: the F/T sensor's frame, for force-controlled tasks.
         method: ``"hierarchical"`` (DAQP's hierarchical mode) or
             ``"sequential"`` (a cascade of QPs); see `workbench.control.solver`.
@@ -93,6 +95,7 @@ class Stack:
 
     def __init__(self, tree: FrameTree, lower: Sequence[float], upper: Sequence[float],
                  velocity_limit: Sequence[float], *, sensor_frame: str | None = None,
+                 acceleration_limit: Sequence[float] | None = None,
                  method: str = "hierarchical", limit_gain: float = 0.95,
                  tolerance: float = 1e-6, report: bool | str = True) -> None:
         n = tree.n_joints
@@ -105,6 +108,10 @@ class Stack:
         if not 0.0 < limit_gain <= 1.0:
             raise WorkbenchError(f"limit_gain must be in (0, 1], not {limit_gain}")
         self.limit_gain = limit_gain
+        self.acceleration_limit = (None if acceleration_limit is None else
+                                   _vector("acceleration_limit", acceleration_limit, n))
+        self.previous = np.zeros(n)
+        """The q̇ of the last solve (acceleration bounds are relative to it)."""
         self.sensor_frame = sensor_frame
         self.solver = PrioritySolver(n, method, tolerance)
         self.report = report
@@ -115,7 +122,12 @@ class Stack:
 
     @classmethod
     def from_robot(cls, robot: Any, tree: FrameTree, **options: Any) -> Stack:
-        """A stack with the limits and F/T sensor of a robot descriptor (``lib["robot"]``)."""
+        """A stack with the limits and F/T sensor of a robot descriptor (``lib["robot"]``).
+
+        ``acceleration=True`` also bounds each cycle's change of q̇ by the
+        descriptor's ``acceleration_limit`` (as the execution loop does: no
+        velocity steps, so no inertial force spikes at the wrist sensor).
+        """
         def values(key: str) -> list[float]:
             value = robot[key].value if key in robot else None
             if value is None:
@@ -125,6 +137,9 @@ class Stack:
         if "sensor" in robot and "site" in robot["sensor"]:
             sensor = robot["sensor"]["site"].value
         options.setdefault("sensor_frame", sensor)
+        if (options.pop("acceleration", False) and "acceleration_limit" in robot
+                and robot["acceleration_limit"].value is not None):
+            options.setdefault("acceleration_limit", robot["acceleration_limit"].value)
         return cls(tree, values("position_lower"), values("position_upper"),
                    values("velocity_limit"), **options)
 
@@ -148,7 +163,20 @@ class Stack:
         # outside a limit: head back, at most at full speed
         np.maximum(hi, -self.velocity_limit, out=hi)
         np.minimum(lo, hi, out=lo)
+        if self.acceleration_limit is not None:
+            # no velocity step larger than a·dt; the position bounds above win where
+            # the two disagree (braking for a limit beats smoothness)
+            step = self.acceleration_limit * dt
+            acc_lo = self.previous - step
+            acc_hi = self.previous + step
+            np.clip(acc_lo, lo, hi, out=acc_lo)
+            np.clip(acc_hi, lo, hi, out=acc_hi)
+            lo[:], hi[:] = acc_lo, acc_hi
         return lo, hi
+
+    def reset(self, qdot: np.ndarray | None = None) -> None:
+        """Forget the last command (the robot is at rest, or moves at `qdot`)."""
+        self.previous[:] = 0.0 if qdot is None else qdot
 
     def update(self, levels: Sequence[Sequence[Task]], dt: float,
                wrench: np.ndarray | None = None) -> None:
@@ -197,6 +225,7 @@ class Stack:
         qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
                                                       names, eager)
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
+        self.previous[:] = qdot if ok else 0.0
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
         # "lazy": keep copies of this cycle's rows for a report computed when read

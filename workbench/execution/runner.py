@@ -50,7 +50,8 @@ class Runner:
         self.record = record
         self.build = BuildContext(tree, robot_param)
         self.root: Skill = build_skill(skill, self.build)
-        self.stack = Stack.from_robot(robot_param, tree, method=method, report=report_levels)
+        self.stack = Stack.from_robot(robot_param, tree, method=method, report=report_levels,
+                                      acceleration=True)
         self.dt = robot.period
         self.trace = Trace()
         self.cycle: Cycle | None = None
