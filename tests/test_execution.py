@@ -269,3 +269,15 @@ def test_commanded_velocity_respects_the_acceleration_limits(session: Session) -
     steps = np.abs(np.diff(np.vstack([np.zeros(qdot.shape[1]), qdot]), axis=0))
     limit = np.asarray(session.robot_param["acceleration_limit"].value) * session.robot.period
     assert np.all(steps[:-1] <= limit + 1e-9)  # the last cycle stops: zero at once
+
+
+def test_a_paused_or_stopped_run_says_so() -> None:
+    s = Session(load())
+    s.start("my_approach", breakpoints=["succeeded"])
+    paused = s.resume(timeout=10)
+    assert paused.status == "paused" and paused.event is None
+    assert "paused" in repr(paused) and "my_approach/onto" in str(paused.message)
+    stopped = s.stop()
+    assert stopped.status == "stopped" and "stopped after" in str(stopped.message)
+    timed_out = s.run("hold_grip", timeout=0.1)
+    assert timed_out.status == "timed out" and timed_out.event is None

@@ -58,7 +58,9 @@ class Trace:
 
 @dataclass
 class RunResult:
-    """The outcome of a run. ``event`` is None when the run timed out."""
+    """The outcome of a run. ``event`` is the event the skill ended with; None when
+    the run timed out, was paused at a breakpoint, or was stopped (``status``
+    says which: ``ended``, ``timed out``, ``paused``, ``stopped``)."""
 
     event: str | None
     sim_time: float
@@ -69,6 +71,7 @@ class RunResult:
     bodies: dict[str, dict[str, list[float]]] = field(default_factory=dict)
     max_wrench: dict[str, float] = field(default_factory=dict)
     message: str | None = None
+    status: str = "ended"
 
     @property
     def realtime_factor(self) -> float:
@@ -85,6 +88,6 @@ class RunResult:
                 "frames": self.frames, "bodies": self.bodies, "max_wrench": self.max_wrench}
 
     def __repr__(self) -> str:
-        ended = f"ended with '{self.event}'" if self.event else "timed out"
+        ended = f"ended with '{self.event}'" if self.event else self.status
         return (f"<RunResult {ended} after {self.sim_time:.3f} s simulated, {self.cycles} cycles, "
                 f"{self.realtime_factor:.1f}× real time>")

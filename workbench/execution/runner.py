@@ -60,6 +60,8 @@ class Runner:
         self.cycles = 0
         self.time = 0.0
         self.observers: list[Observer] = []
+        self.paused = False
+        self.stopped_in: str | None = None
         self.last_qdot = np.zeros(tree.n_joints)
         self.last_result: Any = None
         self.wall = 0.0
@@ -163,6 +165,7 @@ class Runner:
     def stop(self) -> None:
         """Stop the running skills now (scripts clean up), command zero velocity."""
         if self.cycle is not None and not self.done:
+            self.stopped_in = self.root.active_path()
             self.root.stop(self.cycle)
             self.robot.command(self._zero)
             self.done = True
@@ -173,9 +176,11 @@ class Runner:
         if self.cycle is None:
             self.start()
         limit = self.time + timeout
+        self.paused = False
         while not self.done and self.time < limit - 1e-9:
             self.step()
             if until is not None and until(self):
+                self.paused = not self.done
                 break
         return self.result()
 
@@ -189,10 +194,17 @@ class Runner:
             bodies = {k: _pose(v) for k, v in self.robot.truth_bodies().items()}  # type: ignore[attr-defined]
             max_wrench = dict(self.robot.max_wrench)  # type: ignore[attr-defined]
         message = None
-        if not self.done:
+        status = "ended"
+        if self.stopped_in is not None:
+            status, message = "stopped", f"stopped after {self.time:.3f} s in {self.stopped_in}"
+        elif self.paused:
+            status = "paused"
+            message = f"paused after {self.time:.3f} s in {self.root.active_path()}"
+        elif not self.done:
+            status = "timed out"
             message = f"timed out after {self.time:.3f} s in {self.root.active_path()}"
-        return RunResult(self.event if self.done else None, self.time, self.cycles, self.wall,
-                         self.trace, frames, bodies, max_wrench, message)
+        return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
+                         bodies, max_wrench, message, status)
 
 
 def _pose(value: Any) -> dict[str, list[float]]:
