@@ -104,7 +104,10 @@ def test_scene_options_for_contact(scene):
     assert 0.001 <= model.opt.timestep <= 0.002
     scene_geoms = model.geom_contype == 1
     assert (model.geom_solref[scene_geoms, 0] >= 2 * model.opt.timestep).all()
-    assert (model.geom_margin <= 0.0002).all()
+    # MuJoCo adds the margins of a pair's two geoms: a pair's margin must stay well
+    # below the peg's 0.25 mm per-side clearance, or the walls squeeze it (measured:
+    # 0.2 mm margins made the insertion a press fit, 46 s instead of 8 s)
+    assert (2 * model.geom_margin <= 0.5 * 0.00025).all()
 
 
 def test_peg_fits_the_hole(plants):

@@ -31,7 +31,7 @@
 
   <default>
     <default class="scene">
-      <geom contype="1" conaffinity="3" solref="0.005 1" margin="0.0002"
+      <geom contype="1" conaffinity="3" solref="0.005 1" margin="0.00005"
             friction="0.8 0.005 0.0001"/>
       <site group="4" size="0.004" rgba="1 0.5 0 1"/>
     </default>

@@ -44,11 +44,11 @@
     <default class="latch">
       <joint type="slide" range="0 0.004" stiffness="1500" springref="-0.001" damping="2"
              armature="0.02" solreflimit="0.004 1"/>
-      <geom contype="1" conaffinity="3" solref="0.005 1" margin="0.0002"
+      <geom contype="1" conaffinity="3" solref="0.005 1" margin="0.00005"
             friction="0.4 0.005 0.0001" rgba="0.9 0.5 0.1 1"/>
     </default>
     <default class="scene">
-      <geom contype="1" conaffinity="3" solref="0.005 1" margin="0.0002"
+      <geom contype="1" conaffinity="3" solref="0.005 1" margin="0.00005"
             friction="0.4 0.005 0.0001"/>
       <site group="4" size="0.004" rgba="1 0.5 0 1"/>
     </default>
