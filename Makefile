@@ -20,8 +20,13 @@ test: $(STAMP)
 	$(VENV)/bin/ruff check workbench tests benchmarks notebooks
 	$(VENV)/bin/python -m pytest
 
+# headless: the applications run on the simulated robots and print their outcome
 demo: $(STAMP)
 	$(VENV)/bin/workbench check skills
+	$(VENV)/bin/workbench run skills/applications/pick_and_place.xml --scene tabletop
+	$(VENV)/bin/workbench run skills/applications/peg_in_hole.xml --scene peg_in_hole
+	$(VENV)/bin/workbench run skills/applications/top_hat_rail.xml --scene top_hat_rail
+	$(VENV)/bin/workbench run skills/applications/screwdriving.xml --scene screwdriving --robot ur5e
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
