@@ -13,3 +13,12 @@ fi
 "$VENV/bin/python" -m pip install -q -r requirements.lock
 "$VENV/bin/python" -m pip install -q --no-deps -e .
 "$VENV/bin/python" -m ipykernel install --prefix "$VENV" --name python3 >/dev/null
+# JupyterLab opens the tutorials (jupytext percent .py files) as notebooks on a double click
+mkdir -p "$VENV/share/jupyter/lab/settings"
+cat > "$VENV/share/jupyter/lab/settings/overrides.json" <<'JSON'
+{
+  "@jupyterlab/docmanager-extension:plugin": {
+    "defaultViewers": {"python": "Jupytext Notebook"}
+  }
+}
+JSON
