@@ -377,6 +377,10 @@ class Parameter:
             kind = self.kind
             if kind is not None and is_basic(kind):
                 return f"<{self.path}: {kind} = {self.value!r}>"
+            if kind == "nested":
+                content = self.content
+                held = content.prototype if content is not None else "empty"
+                return f"<{self.path}: nested holding {held}>"
             return f"<{self.path}: {self.prototype} ({kind}, {len(self)} children)>"
         except WorkbenchError as err:
             return f"<{self.path}: {err.message}>"
