@@ -73,3 +73,11 @@ def test_screwdriving_drives_the_three_screws_and_stores_the_screwdriver(
     assert np.linalg.norm(rel.translation) < 0.003
     assert s.robot.held is None
     assert not s.robot.outputs().get("screwdriver_on", False)
+
+
+def test_a_missed_grasp_ends_with_grasp_failed() -> None:
+    lib = wb.load(library=True, robot="panda")
+    s = Session(lib, scene="tabletop", perturb={"component_1": (0.03, 0.0, 0.0)})
+    result = s.run("pick_and_place", timeout=20)
+    assert result.event == "grasp_failed"
+    assert result.bodies["component_1"]["pos"][0] == pytest.approx(0.53, abs=2e-3)

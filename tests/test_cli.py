@@ -126,3 +126,62 @@ def test_check_of_the_whole_library_passes() -> None:
     proc = workbench("check", "skills")
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("ok: ")
+
+
+def test_export_to_a_folder_that_does_not_exist_exits_2(tmp_path: Path) -> None:
+    proc = workbench("export", str(DATA / "usage.xml"), "-o", str(tmp_path / "no" / "x.xml"))
+    assert proc.returncode == 2 and "cannot write" in proc.stderr
+    assert "Traceback" not in proc.stderr
+    prim = workbench("export", str(DATA / "usage.xml"), "--skill", "float")
+    assert prim.returncode == 2 and "'float' is built in" in prim.stderr
+
+
+def test_show_marks_only_the_bad_leaf_and_exits_2(tmp_path: Path) -> None:
+    f = tmp_path / "leaf.xml"
+    f.write_text('<library>\n<clone id="leaf" prototype="lin_motion">\n'
+                 '  <member id="monitors"><member id="monitor">\n'
+                 '    <member id="coordinates" reference_id="axis"/>\n'
+                 '  </member></member>\n</clone>\n</library>')
+    proc = workbench("show", str(f), "--skill", "leaf")
+    assert proc.returncode == 2
+    assert "errors = [0.001" in proc.stdout  # the rest of the tree is shown
+    assert "leaf.xml:4: error: reference 'axis' not found" in proc.stderr
+
+
+@pytest.mark.parametrize("args", [["--timeout", "-1"], ["--timeout", "nan"],
+                                  ["--perturb", "component_1=nan,0,0"],
+                                  ["--perturb", "component_1=1e308,0,0"]])
+def test_run_rejects_nonsense_numbers(args: list[str]) -> None:
+    proc = workbench("run", str(DATA / "usage.xml"), *args)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_check_finds_what_a_run_would_meet(tmp_path: Path) -> None:
+    f = tmp_path / "mine.xml"
+    f.write_text("""<library>
+<clone id="typo_axes" prototype="lin_motion">
+  <member id="tool">grip_point</member>
+  <member id="target">component_1</member>
+  <member id="axes">z, q</member>
+</clone>
+<type id="evil_monitor" prototype="monitor">
+  <meta><member id="implementation"><clone prototype="python">
+    <member id="module">os</member><member id="class">system</member></clone></member></meta>
+</type>
+</library>""")
+    proc = workbench("check", str(f))
+    assert proc.returncode == 2
+    assert "mine.xml:5: error: typo_axes.tasks.tracking_task.coordinates: unknown coordinate " \
+        "'q'" in proc.stderr
+    assert "mine.xml:9: error: implementation 'os.system'" in proc.stderr
+
+
+def test_check_warns_about_a_skill_that_cannot_run_as_it_is(tmp_path: Path) -> None:
+    f = tmp_path / "half.xml"
+    f.write_text('<library>\n<clone id="half" prototype="lin_motion">\n'
+                 '  <member id="tool">grip_point</member>\n</clone>\n</library>')
+    proc = workbench("check", str(f))
+    assert proc.returncode == 0
+    assert "half.xml:2: warning: W001: 'half.target' is required but undefined" in proc.stderr
+    assert proc.stdout.strip().endswith("1 warnings")

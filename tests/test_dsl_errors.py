@@ -181,3 +181,27 @@ def test_python_edit_with_a_bad_value_changes_nothing(listings: wb.Library) -> N
     with pytest.raises(wb.WorkbenchError):
         listings.clone("x", "lin_motion", axes="z", offsets="abc")
     assert "x" not in listings
+
+
+def test_a_reference_of_the_wrong_type_is_an_error_not_a_recursion(tmp_path: Path) -> None:
+    f = tmp_path / "loop.xml"
+    f.write_text('<library>\n<clone id="a" prototype="skill">\n'
+                 '  <clone id="axes" prototype="string_csv"/>\n'
+                 '  <member id="monitors"><clone id="m" prototype="monitor">\n'
+                 '    <member id="event" reference_id="axes"/></clone></member>\n'
+                 '</clone>\n'
+                 '<clone id="b" prototype="a"><member id="axes" reference_id="monitors"/>'
+                 '</clone>\n</library>')
+    lib = wb.load(f)
+    with pytest.raises(wb.WorkbenchError, match=r"loop.xml:7: error: reference 'monitors' "
+                       r"stands for b.monitors, a list parameter, but b.axes is a string_csv"):
+        lib["b"].axes.value  # noqa: B018
+    assert [p.where for p in lib.check()][0].endswith("loop.xml:5")
+
+
+def test_ids_are_names(tmp_path: Path) -> None:
+    f = tmp_path / "ids.xml"
+    f.write_text('<library>\n<clone id="a.b" prototype="skill"/>\n</library>')
+    with pytest.raises(wb.WorkbenchError, match=r"ids.xml:2: error: <clone id=\"a.b\">: an id "
+                       "is a name"):
+        wb.load(f)

@@ -281,3 +281,21 @@ def test_a_paused_or_stopped_run_says_so() -> None:
     assert stopped.status == "stopped" and "stopped after" in str(stopped.message)
     timed_out = s.run("hold_grip", timeout=0.1)
     assert timed_out.status == "timed out" and timed_out.event is None
+
+
+def test_session_mistakes_are_explained() -> None:
+    lib = load()
+    with pytest.raises(wb.WorkbenchError, match="the robot comes with the library"):
+        Session(lib, robot="ur5e")
+    s = Session(lib)
+    with pytest.raises(wb.WorkbenchError, match="did you mean 'succeeded'"):
+        s.start("my_approach", breakpoints=["succeded"])
+    with pytest.raises(wb.WorkbenchError, match="positive number of seconds"):
+        s.run("my_lin_motion", timeout=-1)
+
+
+def test_a_bad_override_names_the_callers_line() -> None:
+    with pytest.raises(wb.WorkbenchError) as err:
+        Session(load()).run("my_lin_motion", overrides={"my_lin_motion.offsets": "abc"})
+    assert str(err.value).startswith("tests/test_execution.py:")
+    assert "'abc' is not a float" in str(err.value)

@@ -204,3 +204,26 @@ def test_load_of_the_same_file_twice_is_a_no_op(listings: wb.Library) -> None:
     n = len(listings)
     listings.load(Path(__file__).parent / "data" / "listings.xml")
     assert len(listings) == n
+
+
+def test_a_nested_takes_a_new_child_from_python(listings: wb.Library, tmp_path: Path) -> None:
+    listings.load(Path(__file__).parent.parent / "skills" / "core")  # no-op: core is loaded
+    ca = listings["my_lin_motion"].tasks.tracking_task.controller_assignments[0]
+    ca.controller.gain = 3.0
+    ca.controller = "position_controller"  # a fresh one: the old child's edits go with it
+    assert ca.controller.content.prototype == "position_controller"
+    assert ca.controller.gain.value == 5.0
+    with pytest.raises(wb.WorkbenchError, match="holds a controller; 'monitor' is not one"):
+        ca.controller = listings["monitor"]
+    xml = listings["my_lin_motion"].to_xml()
+    assert '<clone prototype="position_controller"/>' in xml
+    listings.undo()
+    assert ca.controller.gain.value == 3.0
+
+
+def test_diff_before_is_the_late_bound_value_through_the_clone(listings: wb.Library) -> None:
+    m = listings["my_lin_motion"]
+    m.monitors.monitor.coordinates = "x"
+    change = next(c for c in m.diff() if c.path.endswith("monitor.coordinates"))
+    assert (change.before, change.after) == (["z"], ["x"])
+    assert m.monitors.monitor.coordinates.value == ["x"]  # and the edit is back in place

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -46,13 +47,31 @@ def _skill(lib: Library, file: str, skill: str | None) -> Parameter:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from .checks import static_problems, warnings
+
     lib = _library(args.paths, args.robot)
     problems = lib.check(strict=True)
+    problems += [p for p in static_problems(lib, lib.ids())
+                 if all(p.where != q.where or p.message != q.message for q in problems)]
     if problems:
         raise WorkbenchError.several(problems)
+    given = _given_ids(lib, args.paths)
+    found = warnings(lib, given)
+    for w in found:
+        print(str(w), file=sys.stderr)
     print(f"ok: {len(lib)} parameters from {len(lib.files)} files, all references resolved "
-          f"(robot {args.robot})")
+          f"(robot {args.robot})" + (f"; {len(found)} warnings" if found else ""))
     return 0
+
+
+def _given_ids(lib: Library, paths: list[str]) -> list[str]:
+    """Top-level ids defined in the given files or folders (outside skills/)."""
+    skills = SKILLS.resolve()
+    files = [f for f in lib.files if f.resolve() != skills and skills not in f.resolve().parents]
+    wanted = {str(f) for f in files}
+    targets = [Path(p).resolve() for p in paths]
+    chosen = [f for f in wanted if any(Path(f) == t or t in Path(f).parents for t in targets)]
+    return [i for f in chosen for i in lib.ids(f)]
 
 
 def _tree(view: Parameter) -> dict[str, Any]:
@@ -63,10 +82,9 @@ def _tree(view: Parameter) -> dict[str, Any]:
         out["prototype"] = view.prototype
         if view.is_reference:
             out["reference"] = view.reference_id
-        expl = view.explain()
-        src = expl.source
         out["where"] = view.where
         if out["kind"] is not None and is_basic(out["kind"]):
+            src = view.explain().source
             out["value"] = view.value
             if src is not None:
                 out["source"] = {"where": src.where, "prototype": src.prototype,
@@ -109,7 +127,17 @@ def cmd_show(args: argparse.Namespace) -> int:
         print(json.dumps(tree, indent=1))
     else:
         _print_tree(tree)
-    return 0
+    problems = _errors(tree)
+    for problem in problems:
+        print(problem, file=sys.stderr)
+    return 2 if problems else 0
+
+
+def _errors(node: dict[str, Any]) -> list[str]:
+    out = [node["error"]] if "error" in node else []
+    for child in node.get("children", []):
+        out.extend(e for e in _errors(child) if e not in out)
+    return out
 
 
 def cmd_export(args: argparse.Namespace) -> int:
@@ -117,7 +145,10 @@ def cmd_export(args: argparse.Namespace) -> int:
     view = _skill(lib, args.file, args.skill)
     text = lib.export([str(view.id)])
     if args.output:
-        Path(args.output).write_text(text)
+        try:
+            Path(args.output).write_text(text)
+        except OSError as err:
+            raise WorkbenchError(f"cannot write {args.output}: {err.strerror}") from None
         print(f"wrote {view.id} to {args.output}", file=sys.stderr)
     else:
         sys.stdout.write(text)
@@ -134,6 +165,9 @@ def _perturb(items: list[str]) -> dict[str, tuple[float, float, float]]:
             values = []
         if not eq or not body or len(values) != 3:
             raise WorkbenchError(f"--perturb {item}: expected BODY=dx,dy,dz (metres)")
+        if not all(math.isfinite(v) and abs(v) <= 1.0 for v in values):
+            raise WorkbenchError(f"--perturb {item}: displacements must be finite and at "
+                                 "most 1 m")
         out[body] = (values[0], values[1], values[2])
     return out
 
@@ -149,6 +183,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         if body not in known:
             raise WorkbenchError(f"--perturb: scene '{args.scene}' has no body '{body}' "
                                  f"(bodies: {', '.join(known)})")
+    if not (math.isfinite(args.timeout) and args.timeout > 0):
+        raise WorkbenchError(f"--timeout {args.timeout:g}: must be a positive number of seconds")
     if not 100 <= args.rate <= 1000:
         raise WorkbenchError(f"--rate {args.rate:g}: the control rate must be 100-1000 Hz")
     lib = _library([args.file], args.robot)

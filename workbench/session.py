@@ -21,6 +21,8 @@ Step by step, with a breakpoint on an event, editing while paused::
 
 from __future__ import annotations
 
+import difflib
+import math
 from collections.abc import Callable, Iterable
 from contextlib import contextmanager
 from typing import Any
@@ -47,16 +49,20 @@ class Session:
 
     def __init__(self, library: Library, scene: str = "tabletop", rate: float = 250.0,
                  perturb: dict[str, tuple[float, float, float]] | None = None,
-                 realtime: bool = False, **robot_options: Any) -> None:
+                 realtime: bool = False, robot: str | None = None,
+                 **robot_options: Any) -> None:
         from .robot import MujocoRobot
         from .sim.scene import build_kinematic_model
 
         if "robot" not in library:
             raise WorkbenchError("the library defines no 'robot': load one with "
-                                 "wb.load(..., robot='panda')")
+                                 f"wb.load(..., robot='{robot or 'panda'}')")
         self.library = library
         self.robot_param = library["robot"]
         name = str(self.robot_param["name"].value)
+        if robot is not None and robot != name:
+            raise WorkbenchError(f"the library's robot is '{name}': the robot comes with the "
+                                 f"library, load it with wb.load(..., robot='{robot}')")
         self.scene = scene
         self.robot = MujocoRobot(name, scene, rate=rate, perturb=perturb, realtime=realtime,
                                  **robot_options)
@@ -72,6 +78,7 @@ class Session:
     def run(self, skill: str | Parameter, timeout: float = 30.0,
             overrides: dict[str, Any] | None = None, reset: bool = True) -> RunResult:
         """Run a skill to its end (or the timeout) and return the result."""
+        _check_timeout(timeout)
         with self._temporary(overrides):
             self.start(skill, reset=reset)
             assert self.runner is not None
@@ -99,6 +106,13 @@ class Session:
         self.runner = Runner(param, self.robot_param, self.robot, self.tree)
         self.runner.observers.extend(self.observers)
         self.breakpoints = set(breakpoints)
+        known = events_of(self.runner.root)
+        for event in self.breakpoints:
+            if event not in known:
+                near = difflib.get_close_matches(event, sorted(known), n=1)
+                hint = f" (did you mean '{near[0]}'?)" if near else ""
+                raise WorkbenchError(f"breakpoint '{event}': no skill of {param.path} raises "
+                                     f"it{hint}; events: {', '.join(sorted(known))}")
         self.runner.start()
         self.paused_on = None
         self._paused_gen = self.library._gen
@@ -118,6 +132,7 @@ class Session:
 
     def resume(self, timeout: float = 30.0) -> RunResult:
         """Run until the end, a breakpoint event, or `timeout` s of robot time."""
+        _check_timeout(timeout)
         runner = self._runner()
         seen = len(runner.trace.events)
 
@@ -170,3 +185,21 @@ class Session:
     def __repr__(self) -> str:
         state = self.active or "idle"
         return f"<Session {self.robot_param['name'].value} in {self.scene}: {state}>"
+
+
+def _check_timeout(timeout: float) -> None:
+    if not (isinstance(timeout, int | float) and math.isfinite(timeout) and timeout > 0):
+        raise WorkbenchError(f"timeout {timeout!r}: must be a positive number of seconds")
+
+
+def events_of(root: Any) -> set[str]:
+    """Every event the skill tree can raise: its monitors' events, the statecharts'
+    outcomes, ``succeeded`` and ``error``."""
+    out = {"succeeded", "error"}
+    for skill in root.walk():
+        out.update(m.event for m in skill.monitors if getattr(m, "event", None))
+        for extra in ("missed_event",):
+            out.update(getattr(m, extra) for m in skill.monitors if getattr(m, extra, None))
+        table = getattr(skill, "table", {})
+        out.update(outcome for _t, outcome, _p in table.values() if outcome)
+    return out

@@ -19,7 +19,7 @@
         <member id="target" reference_id="pick"/>
         <member id="offsets" reference_id="above"/>
       </clone>
-      <clone id="grasp" prototype="close_gripper"/>
+      <clone id="grasp" prototype="grasp"/>
       <clone id="lift_part" prototype="relative_lin">
         <member id="tool" reference_id="tool"/>
         <member id="offsets" reference_id="lift"/>

@@ -146,7 +146,7 @@
 
   <type id="gripper_monitor" prototype="monitor">
     <meta>
-      <member id="description">Raises its event once the gripper's fingers have stopped moving</member>
+      <member id="description">Raises its event once the gripper's fingers have stopped moving (or `missed_event` when they closed on nothing)</member>
       <member id="implementation">
         <clone prototype="python">
           <member id="module">workbench.components.monitors.gripper</member>
@@ -156,6 +156,13 @@
     </meta>
     <data>
       <clone id="settle" prototype="float">0.05</clone>
+      <type id="min_opening" prototype="float">
+        <meta>
+          <member id="description">If defined: fingers that stopped closer than this (m) found nothing to hold, and `missed_event` is raised instead</member>
+          <member id="restrictions"><member id="min">0</member></member>
+        </meta>
+      </type>
+      <clone id="missed_event" prototype="string">grasp_failed</clone>
       <member id="event">succeeded</member>
     </data>
   </type>

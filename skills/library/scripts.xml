@@ -62,4 +62,17 @@
   <clone id="close_gripper" prototype="gripper_skill">
     <member id="opening" reference_id="robot.gripper.closed"/>
   </clone>
+
+  <!-- Closes the gripper on a part: ends with grasp_failed when the fingers close on nothing. -->
+  <clone id="grasp" prototype="close_gripper">
+    <type id="min_width" prototype="float">
+      <meta><member id="description">Narrowest opening (m, per finger) that still means a part is held</member></meta>
+      <data>0.002</data>
+    </type>
+    <member id="monitors">
+      <member id="stopped">
+        <member id="min_opening" reference_id="min_width"/>
+      </member>
+    </member>
+  </clone>
 </library>

@@ -12,6 +12,7 @@ The parser is hardened: no DTD, no entities, no network (see `security.py`).
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from lxml import etree
@@ -20,6 +21,7 @@ from ..errors import WorkbenchError
 from ..model.node import CLONE, MEMBER, REFERENCE, TYPE, Node
 from .security import check_no_doctype, hardened_parser
 
+_ID = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _ATTRS = {
     "clone": {"id", "prototype"},
     "type": {"id", "prototype"},
@@ -98,8 +100,10 @@ def _element(el: etree._Element, name: str, parent: Node | None, top: str | None
     if extra:
         raise WorkbenchError(f"<{tag}> has no attribute '{sorted(extra)[0]}'", where)
     node_id = el.get("id")
-    if node_id is not None and not node_id.strip():
-        raise WorkbenchError(f"<{tag}> has an empty id", where)
+    if node_id is not None and not _ID.fullmatch(node_id):
+        raise WorkbenchError(f"<{tag} id=\"{node_id}\">: an id is a name (letters, digits, "
+                             "_; not starting with a digit): references use dots between ids",
+                             where)
     node = Node(tag={"clone": CLONE, "type": TYPE, "member": MEMBER,
                      "reference": REFERENCE}[tag],
                 id=node_id, where=where, parent=parent)

@@ -39,7 +39,7 @@ def selected(skill: Parameter, coordinates: Parameter) -> list[str]:
     if unknown:
         raise WorkbenchError(
             f"{coordinates.path}: unknown coordinate '{unknown[0]}' "
-            f"(the feature chains give {', '.join(every)})", coordinates.where)
+            f"(the feature chains give {', '.join(every)})", _where(coordinates))
     return chosen
 
 
@@ -50,7 +50,7 @@ def per_coordinate(skill: Parameter, coordinates: Parameter, values: Parameter,
     given = values.value
     if given is None:
         if default is None:
-            raise WorkbenchError(f"{values.path} is undefined", values.where)
+            raise WorkbenchError(f"{values.path} is undefined", _where(values))
         return {c: default for c in chosen}
     every = feature_coordinates(skill)
     if len(given) == len(chosen):
@@ -60,7 +60,7 @@ def per_coordinate(skill: Parameter, coordinates: Parameter, values: Parameter,
         return {c: by_name[c] for c in chosen}
     raise WorkbenchError(
         f"{values.path} has {len(given)} values; expected {len(chosen)} (one per coordinate "
-        f"selected) or {len(every)} (one per feature coordinate)", values.where)
+        f"selected) or {len(every)} (one per feature coordinate)", _where(values))
 
 
 def desired_by_coordinate(skill: Parameter, task: Parameter) -> dict[str, float]:
@@ -71,3 +71,9 @@ def desired_by_coordinate(skill: Parameter, task: Parameter) -> dict[str, float]
 def errors_by_coordinate(skill: Parameter, monitor: Parameter) -> dict[str, float]:
     """A control-error monitor's thresholds by coordinate."""
     return per_coordinate(skill, monitor["coordinates"], monitor["errors"], None)
+
+
+def _where(param: Parameter) -> str | None:
+    """Where the value was set (a user's member, not the library's reference to it)."""
+    source = param.explain().source
+    return source.where if source is not None and source.where else param.where

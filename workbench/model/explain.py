@@ -137,9 +137,25 @@ def _walk(view: Parameter, proto: Parameter | None, node: Node, out: list[Change
             out.append(Change(kid.path, _safe(before_view), _safe(kid), entry.where))
             continue
         if entry.has_value or entry.ref is not None:
-            out.append(Change(kid.path, _safe(before_view), _safe(kid), entry.where))
+            out.append(Change(kid.path, _without(entry, kid), _safe(kid), entry.where))
         if entry.entries:
             _walk(kid, before_view, entry, out)
+
+
+def _without(entry: Node, view: Parameter) -> Any:
+    """The value `view` would read without this one edit (late bound, through the
+    clone: ``my_lin_motion``'s monitor coordinates read ``['z']`` before an edit)."""
+    lib = view._lib
+    saved = (entry.has_value, entry.text, entry.ref, entry._parsed, entry.from_python)
+    entry.has_value, entry.ref, entry._parsed = False, None, None
+    lib._bump()
+    try:
+        return _safe(lib[view.path])
+    except WorkbenchError as err:
+        return f"<{err.message}>"
+    finally:
+        entry.has_value, entry.text, entry.ref, entry._parsed, entry.from_python = saved
+        lib._bump()
 
 
 def _safe(view: Parameter | None) -> Any:

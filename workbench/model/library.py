@@ -9,6 +9,7 @@ undoable step; an edit that fails changes nothing.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import os
 import sys
@@ -26,6 +27,8 @@ from .restrictions import violation
 from .values import is_basic
 
 _PACKAGE_DIR = str(Path(__file__).resolve().parents[1])
+# frames of these files are never the user's place (an edit made through `with`)
+_NOT_USER = (_PACKAGE_DIR, contextlib.__file__)
 
 
 class Library:
@@ -280,6 +283,9 @@ class Library:
 
     def _set_value(self, view: Parameter, new: Any) -> None:
         kind = inh.kind_of(view._layers()) or view._kind()
+        if kind == "nested":
+            self._set_nested(view, new)
+            return
         if kind is None or not is_basic(kind):
             raise WorkbenchError(
                 f"'{view.path}' is a {kind} parameter: assign to its members instead")
@@ -300,6 +306,33 @@ class Library:
             def undo() -> None:
                 (node.has_value, node.text, node.from_python, node.ref, node._parsed,
                  node.where) = old
+
+            self._apply(do, undo)
+
+    def _set_nested(self, view: Parameter, new: Any) -> None:
+        """A nested parameter takes a new child: a clone of the prototype given (by
+        name, or as a top-level parameter), e.g. ``ca.controller = "force_controller"``."""
+        where = _caller()
+        if isinstance(new, Parameter) and new._parent is None:
+            proto = str(new._key)
+        elif isinstance(new, str) and new in self._globals:
+            proto = new
+        else:
+            raise WorkbenchError(f"{view.path} is a nested parameter: give it a prototype "
+                                 f"(its name or lib[name]), not {new!r}", where)
+        declared = view.meta["type"].value
+        if declared and not self[proto].is_a(declared):
+            raise WorkbenchError(f"{view.path} holds a {declared}; '{proto}' is not one", where)
+        with self.edit():
+            node = self._own_node(view)
+            old = list(node.entries)
+            child = Node(tag=CLONE, proto=proto, where=where, parent=node, top=node.top)
+
+            def do() -> None:
+                node.entries[:] = [child]  # edits of the old child go with it
+
+            def undo() -> None:
+                node.entries[:] = old
 
             self._apply(do, undo)
 
@@ -363,6 +396,11 @@ class Library:
         """DSL text of a ``<library>`` holding the given top-level parameters."""
         from ..dsl.writer import library_to_xml
         chosen = ids if ids is not None else self.ids()
+        for i in chosen:
+            if i not in self._globals:
+                raise WorkbenchError(f"unknown parameter '{i}'{self._did_you_mean(i)}")
+            if self._globals[i].tag == PRIMITIVE:
+                raise WorkbenchError(f"'{i}' is built in: there is nothing to export")
         return library_to_xml([self._globals[i] for i in chosen])
 
     def __repr__(self) -> str:
@@ -392,7 +430,7 @@ def _expand(paths: tuple[str | Path, ...]) -> list[Path]:
 def _caller() -> str:
     """file:line of the user code (notebook cell, script) that made an edit."""
     frame = sys._getframe(1)
-    while frame is not None and frame.f_code.co_filename.startswith(_PACKAGE_DIR):
+    while frame is not None and frame.f_code.co_filename.startswith(_NOT_USER):
         frame = frame.f_back  # type: ignore[assignment]
     if frame is None:
         return "<python>"

@@ -108,6 +108,12 @@ class Parameter:
             target = resolve(self, node)._resolved()
         finally:
             lib._resolving.discard(mark)
+        declared = inh.kind_of(chain)
+        found = inh.kind_of(target._layers())
+        if declared is not None and found is not None and declared != found:
+            raise WorkbenchError(
+                f"reference '{node.ref}' stands for {target.path}, a {found} parameter, but "
+                f"{self.path} is a {declared}", node.where)
         object.__setattr__(self, "_target", target)
         return target
 
@@ -264,7 +270,16 @@ class Parameter:
         res._layers()
         if res._cached_value is not _UNSET:
             return _copy(res._cached_value)
-        value = res._compute_value()
+        lib = res._lib
+        mark = (0, res.path)
+        if mark in lib._resolving:  # a container whose value contains itself
+            raise WorkbenchError(f"the value of {res.path} contains itself (through a "
+                                 "reference)", res.where)
+        lib._resolving.add(mark)
+        try:
+            value = res._compute_value()
+        finally:
+            lib._resolving.discard(mark)
         object.__setattr__(res, "_cached_value", value)
         return _copy(value)
 

@@ -238,30 +238,43 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
 
 def missing_required(view: Parameter) -> list[WorkbenchError]:
     """Basic parameters below `view` that must be defined before a run but are not
-    (``meta.restrictions.required`` true, or ``meta.visibility`` ``required``)."""
+    (``meta.restrictions.required`` true, or ``meta.visibility`` ``required``).
+
+    References are not followed: what they stand for is checked where it is
+    defined. Each problem is placed at the definition in `view`'s own file
+    that holds the parameter (the user's clone), naming where it was declared.
+    """
     problems: list[WorkbenchError] = []
     stack: list[Parameter] = [view]
     while stack:
         v = stack.pop()
         if v._ref_node() is not None:
-            target = v._resolved()
-            kind = target._kind()
-            if kind is not None and is_basic(kind):
-                _required(v, target, problems)
             continue
         kind = inh.kind_of(v._layers())
         if kind in ("dictionary", "list", "nested"):
             stack.extend(reversed(list(v)))
         elif kind is not None:
-            _required(v, v, problems)
+            meta = v.meta
+            if not (meta["restrictions"]["required"].value
+                    or meta["visibility"].value == "required"):
+                continue
+            if v.value is None:
+                problems.append(WorkbenchError(
+                    f"'{v.path}' is required but undefined (declared at {v.where})",
+                    _owner_where(v)))
     return problems
 
 
-def _required(slot: Parameter, target: Parameter, problems: list[WorkbenchError]) -> None:
-    meta = slot.meta
-    if not (meta["restrictions"]["required"].value or meta["visibility"].value == "required"):
-        return
-    if target.value is None:
-        problems.append(WorkbenchError(f"'{slot.path}' is required but undefined "
-                                       f"(declared at {slot.explain().steps[-1].where})",
-                                       target.where))
+def _owner_where(view: Parameter) -> str | None:
+    """file:line of the nearest enclosing definition made by the path's top-level parameter."""
+    root = view
+    while root._parent is not None:
+        root = root._parent
+    top = str(root._key)
+    v: Parameter | None = view
+    while v is not None:
+        first = v._layers()[0]
+        if first.top == top and first.where:
+            return first.where
+        v = v._parent
+    return root.where
