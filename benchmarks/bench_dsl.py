@@ -36,7 +36,7 @@ def parse_only(files: list[Path]) -> None:
 def load_and_resolve(*paths: Path) -> wb.Library:
     lib = wb.Library().load(*paths)
     problems = lib.check(strict=True)
-    assert not problems, problems
+    assert not problems, problems[:3]
     return lib
 
 
@@ -46,9 +46,10 @@ def synthetic(folder: Path, skills: int = 1000, depth: int = 20) -> Path:
     for c in range(skills // depth):
         rows.append(f'<clone id="c{c}_0" prototype="skill">'
                     '<clone id="p" prototype="float">0</clone>'
+                    '<clone id="done" prototype="string">finished</clone>'
                     '<clone id="axes" prototype="string_csv">x, y</clone>'
                     '<member id="monitors"><clone id="m" prototype="monitor">'
-                    '<member id="event" reference_id="p"/></clone></member></clone>')
+                    '<member id="event" reference_id="done"/></clone></member></clone>')
         for level in range(1, depth):
             rows.append(f'<clone id="c{c}_{level}" prototype="c{c}_{level - 1}">'
                         f'<clone id="own{level}" prototype="int">{level}</clone>'
