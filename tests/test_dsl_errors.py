@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 import workbench as wb
+from tests.conftest import DATA as DATA_DIR
 
 GOOD = """<library>
   <clone id="base_skill" prototype="skill">
@@ -205,3 +206,24 @@ def test_ids_are_names(tmp_path: Path) -> None:
     with pytest.raises(wb.WorkbenchError, match=r"ids.xml:2: error: <clone id=\"a.b\">: an id "
                        "is a name"):
         wb.load(f)
+
+
+def test_a_nested_holding_a_reference_is_type_checked(tmp_path: Path) -> None:
+    f = tmp_path / "nref.xml"
+    f.write_text('<library>\n<clone id="nac" prototype="dictionary"/>\n'
+                 '<clone id="ca" prototype="controller_assignment">\n'
+                 '  <member id="controller"><reference reference_id="nac"/></member>\n'
+                 '</clone>\n</library>')
+    problems = wb.load(f).check()
+    assert len(problems) == 1
+    assert problems[0].where.endswith("nref.xml:4")
+    assert "nested ca.controller must hold a controller, but it holds nac" in str(problems[0])
+
+
+def test_edits_through_a_reference_are_refused_naming_where_they_would_land() -> None:
+    lib = wb.load(DATA_DIR / "listings.xml", robot="panda")
+    chain = lib["my_lin_motion"].kinematic_elements[0].robot_chains[0]
+    with pytest.raises(wb.WorkbenchError, match=r"robot.chain.tip is reached through the "
+                       r"reference 'robot.chain'"):
+        chain.tip = "panda_link7"
+    assert lib["robot"].chain.tip.value == "panda_flange"

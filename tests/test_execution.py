@@ -299,3 +299,82 @@ def test_a_bad_override_names_the_callers_line() -> None:
         Session(load()).run("my_lin_motion", overrides={"my_lin_motion.offsets": "abc"})
     assert str(err.value).startswith("tests/test_execution.py:")
     assert "'abc' is not a float" in str(err.value)
+
+
+def test_a_skill_failing_to_start_mid_run_stops_everything_cleanly(tmp_path: Path) -> None:
+    wb.instantiate.allow_package("tests.helpers")
+    f = tmp_path / "gizmo.xml"
+    f.write_text("""<library>
+  <type id="gizmo_script" prototype="script">
+    <meta><member id="implementation"><clone prototype="python">
+      <member id="module">tests.helpers.broken</member>
+      <member id="class">FailingScript</member>
+    </clone></member></meta>
+  </type>
+  <clone id="gizmo_app" prototype="concurrency_skill">
+    <member id="skills">
+      <clone id="hold" prototype="hold_pose"><member id="tool">grip_point</member></clone>
+      <clone id="steps" prototype="sequence_skill">
+        <member id="skills">
+          <clone id="wait" prototype="idle_duration"><member id="duration">0.1</member></clone>
+          <clone id="use" prototype="idle">
+            <member id="scripts"><clone prototype="gizmo_script"/></member>
+          </clone>
+        </member>
+      </clone>
+    </member>
+  </clone>
+</library>""")
+    s = Session(load("panda", f))
+    result = s.run("gizmo_app", timeout=5)
+    assert result.event == "error"
+    assert "RuntimeError: the gizmo is not connected" in str(result.message)
+    assert result.sim_time == pytest.approx(0.1, abs=0.01)
+    assert "hold_temp_frame" not in s.tree  # hold_pose's script cleaned up
+    assert not any(sk.active for sk in s.runner.root.walk())  # type: ignore[union-attr]
+
+
+def test_two_concurrent_skills_making_the_same_frame_are_refused(tmp_path: Path) -> None:
+    f = tmp_path / "twice.xml"
+    f.write_text("""<library>
+  <clone id="twice" prototype="concurrency_skill">
+    <member id="skills">
+      <clone id="h1" prototype="hold_pose"><member id="tool">grip_point</member></clone>
+      <clone id="h2" prototype="hold_pose"><member id="tool">grip_point</member></clone>
+    </member>
+  </clone>
+</library>""")
+    with pytest.raises(wb.WorkbenchError, match="both make the temporary frame "
+                                                "'hold_temp_frame'"):
+        Session(load("panda", f)).run("twice")
+
+
+def test_sub_skills_may_use_a_frame_their_parent_makes(tmp_path: Path) -> None:
+    f = tmp_path / "parent_frame.xml"
+    f.write_text("""<library>
+  <clone id="from_start" prototype="sequence_skill">
+    <member id="scripts">
+      <clone prototype="temp_frame_script">
+        <member id="frame">seq_start</member>
+        <member id="source">grip_point</member>
+        <member id="parent" reference_id="robot.base_link"/>
+      </clone>
+    </member>
+    <member id="skills">
+      <clone id="up" prototype="lin_motion">
+        <member id="tool">grip_point</member><member id="target">seq_start</member>
+        <member id="offsets">0, 0, 0.03, 0, 0, 0</member>
+      </clone>
+      <clone id="back" prototype="lin_motion">
+        <member id="tool">grip_point</member><member id="target">seq_start</member>
+      </clone>
+    </member>
+  </clone>
+</library>""")
+    s = Session(load("panda", f))
+    start = pose(s.robot.truth_frames()["grip_point"])
+    result = s.run("from_start", timeout=10)
+    assert result.event == "succeeded"
+    assert np.linalg.norm((start.inverse() * pose(result.frames["grip_point"])).translation) \
+        < 2e-3
+    assert "seq_start" not in s.tree

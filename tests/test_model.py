@@ -227,3 +227,39 @@ def test_diff_before_is_the_late_bound_value_through_the_clone(listings: wb.Libr
     change = next(c for c in m.diff() if c.path.endswith("monitor.coordinates"))
     assert (change.before, change.after) == (["z"], ["x"])
     assert m.monitors.monitor.coordinates.value == ["x"]  # and the edit is back in place
+
+
+def test_temporary_edits_leave_no_trace_even_inside_an_edit(listings: wb.Library) -> None:
+    m = listings["my_lin_motion"]
+    m.offsets = 0.2
+    listings.undo()
+    with listings.edit():
+        with listings.temporary({"my_lin_motion.offsets": 0.05}):
+            assert m.offsets.value == [0.05]
+    assert m.offsets.value == [0.1]
+    assert listings.redo() and m.offsets.value == [0.2]  # the redo history survived
+
+
+def test_an_inner_edit_group_that_fails_rolls_back_only_itself(listings: wb.Library) -> None:
+    m = listings["my_lin_motion"]
+    with listings.edit():
+        m.target = "component_2"
+        with pytest.raises(wb.WorkbenchError):
+            with listings.edit():
+                m.axes = "x"
+                m.offsets = "abc"
+    assert m.axes.value == ["z"] and m.target.value == "component_2"
+
+
+def test_a_nested_value_is_its_childs(listings: wb.Library) -> None:
+    ca = listings["my_lin_motion"].tasks.tracking_task.controller_assignments[0]
+    assert ca.controller.value == {"gain": 5.0, "max_velocity": 0.25}
+    listings.load(wb.robot_descriptor("panda"))  # the whole skill's value reads robot.chain
+    assert listings["my_lin_motion"].value["tool"] == "grip_point"
+
+
+def test_empty_values_are_refused_rather_than_lost_on_export(listings: wb.Library) -> None:
+    with pytest.raises(wb.WorkbenchError, match="empty or undefined value cannot be set"):
+        listings["my_lin_motion"].axes = []
+    with pytest.raises(wb.WorkbenchError, match="empty or undefined value cannot be set"):
+        listings["my_lin_motion"].tool = ""

@@ -7,12 +7,26 @@ that event.
 
 from __future__ import annotations
 
+from ..errors import WorkbenchError
 from .composite import CompositeSkill
 from .cycle import Cycle
 from .skill import Skill
 
 
 class ConcurrencySkill(CompositeSkill):
+    def _build_children(self) -> list[Skill]:
+        kids = super()._build_children()
+        made: dict[str, str] = {}
+        for kid in kids:  # they all start at once: one frame name, one maker
+            for frame, maker in kid.made_frames().items():
+                if frame in made:
+                    raise WorkbenchError(
+                        f"{self.path}: {made[frame]} and {maker} run at once and both make "
+                        f"the temporary frame '{frame}'; give one of them another name",
+                        kid.param.where)
+                made[frame] = maker
+        return kids
+
     def start(self, cycle: Cycle) -> None:
         super().start(cycle)
         for child in self.children:

@@ -77,7 +77,6 @@ class Skill:
         self.loop_params = [p for p in param["kinematic_elements"]
                             if "feature_chains" in p and "robot_chains" in p]
         self.task_params = list(param["tasks"])
-        self.children: list[Skill] = self._build_children()
         self.active = False
         self.started_at = 0.0
         self.loops: list[KinematicLoop] = []
@@ -88,6 +87,7 @@ class Skill:
         self._wrench: np.ndarray | None = None
         self._cycle: Cycle | None = None
         self.errors: dict[str, float] = {}
+        self.children: list[Skill] = []
         self._check()
 
     @classmethod
@@ -110,19 +110,29 @@ class Skill:
         return []
 
     def _check(self) -> None:
-        """Build loops and tasks once (with the scripts' frames standing in), bind components."""
+        """Build the sub-skills, then loops and tasks once, with the frames this skill's
+        scripts will make standing in (its sub-skills start after them, so they may use
+        them too); bind the components."""
         tree = self.build.tree
         placeholders = [f for s in self.scripts for f in s.frames() if f not in tree]
         for name in placeholders:
             tree.add_frame(name, self.build.base_link, pin.SE3.Identity())
         try:
+            self.children = self._build_children()
             self._make_loops_and_tasks()
             for c in self.scripts + self.monitors:
                 c.bind(self)
         finally:
-            for name in placeholders:
+            for name in reversed(placeholders):
                 tree.remove_frame(name)
             self.loops, self.tasks = [], []
+
+    def made_frames(self) -> dict[str, str]:
+        """Temporary frames the scripts of this skill and its sub-skills make: name → skill."""
+        out = {f: self.path for s in self.scripts for f in s.frames()}
+        for child in self.children:
+            out.update(child.made_frames())
+        return out
 
     def _make_loops_and_tasks(self) -> None:
         from ..control.task import Task

@@ -62,6 +62,8 @@ class Runner:
         self.observers: list[Observer] = []
         self.paused = False
         self.stopped_in: str | None = None
+        self.failure: WorkbenchError | None = None
+        """What made the run end with ``error`` when a skill failed to start or stop."""
         self.last_qdot = np.zeros(tree.n_joints)
         self.last_result: Any = None
         self.wall = 0.0
@@ -81,7 +83,10 @@ class Runner:
         self.time = 0.0
         self.cycle = Cycle(time=0.0, dt=self.dt, index=0, state=state, tree=self.tree,
                            robot=self.robot, tare=state.wrench.copy())
-        self.root.start(self.cycle)
+        try:
+            self.root.start(self.cycle)
+        except Exception as err:  # noqa: BLE001 - a component's bug must not leave the robot moving
+            self._fail(err)
         self._order = None
 
     def step(self) -> str | None:
@@ -100,9 +105,16 @@ class Runner:
         cycle.index = self.cycles
         t1 = clock()
         self.tree.update(state.q)
-        self.root.step(cycle)
-        t2 = clock()
-        found = self.root.check(cycle)
+        try:
+            self.root.step(cycle)
+            t2 = clock()
+            found = self.root.check(cycle)
+        except Exception as err:  # noqa: BLE001 - a monitor's or script's bug
+            self._fail(err)
+            self.robot.wait_cycle()
+            self.cycles += 1
+            self.time += self.dt
+            return self.event
         if self._order is None:  # the active skills changed: new priority order
             self._order = self.root.task_order()
             self._levels = [[task] for _skill, task in self._order]
@@ -129,7 +141,11 @@ class Runner:
         if found is not None:
             source, event = found
             self.trace.events.append((self.time, source.path, event))
-            final = dispatch(source, event, cycle)
+            try:
+                final = dispatch(source, event, cycle)
+            except Exception as err:  # noqa: BLE001 - a skill failed to start or stop
+                self._fail(err)
+                final = None
             self._order = None
             if final is not None:
                 self.root.stop(cycle)
@@ -150,6 +166,26 @@ class Runner:
         for observer in self.observers:
             observer(self)
         return self.event if self.done else None
+
+    def _fail(self, err: Exception) -> None:
+        """A skill's start, step or stop raised mid-run: command zero velocity, stop
+        everything that runs (each script still cleans up), end the run with ``error``."""
+        cycle = self.cycle
+        assert cycle is not None
+        self.robot.command(self._zero)
+        if not isinstance(err, WorkbenchError):
+            err = WorkbenchError(f"{type(err).__name__}: {err}")
+        self.failure = err
+        cycle.log.append(f"{self.time:.3f}: {err}")
+        self.trace.events.append((self.time, self.root.path, "error"))
+        for skill in reversed(self.root.walk()):
+            if skill.active:
+                try:
+                    skill.stop(cycle)
+                except Exception as again:  # noqa: BLE001 - keep stopping the others
+                    cycle.log.append(f"{self.time:.3f}: while stopping: {again}")
+        self.event = "error"
+        self.done = True
 
     def refresh(self) -> None:
         """Re-read the parameters of the running skills (after edits while paused):
@@ -193,7 +229,7 @@ class Runner:
             frames = {k: _pose(v) for k, v in truth().items()}
             bodies = {k: _pose(v) for k, v in self.robot.truth_bodies().items()}  # type: ignore[attr-defined]
             max_wrench = dict(self.robot.max_wrench)  # type: ignore[attr-defined]
-        message = None
+        message = str(self.failure) if self.failure is not None else None
         status = "ended"
         if self.stopped_in is not None:
             status, message = "stopped", f"stopped after {self.time:.3f} s in {self.stopped_in}"

@@ -63,7 +63,7 @@ def explain(view: Parameter) -> Explanation:
         node = inh.decisive(chain)
         if node is not None and node.ref is not None:
             steps.append(Step(current.path, f"reference '{node.ref}'", node.where, node.top))
-            current = current._resolved() if current._target is None else current._target
+            current = current._resolved()
             # the target itself may be shown as a further step
             chain = current._layers()
             node = inh.decisive(chain)

@@ -23,7 +23,6 @@ from . import inheritance as inh
 from .builtin import meta_base, primitives
 from .node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node
 from .parameter import Parameter, _split_path, coerce_for
-from .restrictions import violation
 from .values import is_basic
 
 _PACKAGE_DIR = str(Path(__file__).resolve().parents[1])
@@ -192,7 +191,17 @@ class Library:
     def edit(self) -> Iterator[None]:
         """Group edits into one undo step; on an error inside, all are undone."""
         if self._txn is not None:
-            yield
+            # nested: an error inside undoes this block's edits only
+            savepoint = len(self._txn)
+            try:
+                yield
+            except BaseException:
+                ops = self._txn[savepoint:]
+                del self._txn[savepoint:]
+                for _do, undo in reversed(ops):
+                    undo()
+                self._bump()
+                raise
             return
         self._txn = []
         try:
@@ -224,16 +233,22 @@ class Library:
         >>> with lib.temporary({"my_lin_motion.offsets": 0.05}):   # doctest: +SKIP
         ...     session.run("my_lin_motion")
         """
-        depth = len(self._undo)
-        with self.edit():
+        outer, self._txn = self._txn, []  # a private transaction: never on the undo stack
+        try:
             for path, value in edits.items():
                 self[path] = value
+        except BaseException:
+            for _do, undo in reversed(self._txn):
+                undo()
+            self._txn = outer
+            self._bump()
+            raise
+        ops, self._txn = self._txn, outer
         try:
             yield
         finally:
-            while len(self._undo) > depth:
-                for _do, undo in reversed(self._undo.pop()):
-                    undo()
+            for _do, undo in reversed(ops):
+                undo()
             self._bump()
 
     def undo(self) -> bool:
@@ -290,6 +305,11 @@ class Library:
             raise WorkbenchError(
                 f"'{view.path}' is a {kind} parameter: assign to its members instead")
         where = _caller()
+        _refuse_through_reference(view, where)
+        if new is None or (isinstance(new, list | tuple) and not new) or (
+                isinstance(new, str) and not new.strip() and kind == "string"):
+            raise WorkbenchError(f"{view.path}: an empty or undefined value cannot be set "
+                                 "(the DSL has no way to write it); give a value", where)
         try:
             native = coerce_for(view, kind, new)
             self._check_restrictions(view, native)
@@ -313,6 +333,7 @@ class Library:
         """A nested parameter takes a new child: a clone of the prototype given (by
         name, or as a top-level parameter), e.g. ``ca.controller = "force_controller"``."""
         where = _caller()
+        _refuse_through_reference(view, where)
         if isinstance(new, Parameter) and new._parent is None:
             proto = str(new._key)
         elif isinstance(new, str) and new in self._globals:
@@ -337,12 +358,12 @@ class Library:
             self._apply(do, undo)
 
     def _check_restrictions(self, view: Parameter, native: Any) -> None:
-        meta = view.meta
-        r = meta["restrictions"]
-        problem = violation(native, r["enum"].value, r["min"].value, r["max"].value)
+        from .validate import restriction_problem
+
+        problem = restriction_problem(view, native)
         if problem:
             raise WorkbenchError(f"{view.path}: {problem}")
-        if meta["visibility"].value == "hidden":
+        if view.meta["visibility"].value == "hidden":
             raise WorkbenchError(f"{view.path} is hidden and cannot be edited")
 
     def _own_node(self, view: Parameter) -> Node:
@@ -405,6 +426,20 @@ class Library:
 
     def __repr__(self) -> str:
         return f"<Library: {len(self)} parameters from {len(self._files)} files>"
+
+
+def _refuse_through_reference(view: Parameter, where: str) -> None:
+    """An edit reached through a reference would land in another top-level
+    parameter (what the reference stands for): refuse it, saying where to edit."""
+    v: Parameter | None = view
+    while v is not None:
+        via = v._via
+        if via is not None:
+            raise WorkbenchError(
+                f"{view.path} is reached through the reference '{via.reference_id}' of "
+                f"{via.path}, so this edit would change {view.path} for everyone that uses "
+                f"it: edit lib['{view.path}'] if that is meant", where)
+        v = v._parent
 
 
 def _file_of(node: Node) -> str | None:

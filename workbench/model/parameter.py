@@ -52,7 +52,7 @@ class Parameter:
     """
 
     __slots__ = ("_lib", "_parent", "_key", "_chain", "_gen", "_kids", "_target", "_items",
-                 "_cached_value", "_root")
+                 "_cached_value", "_path", "_names", "_via")
 
     def __init__(self, lib: Library, parent: Parameter | None, key: Key,
                  chain: inh.Chain) -> None:
@@ -61,11 +61,13 @@ class Parameter:
         object.__setattr__(self, "_key", key)
         object.__setattr__(self, "_chain", chain)
         object.__setattr__(self, "_gen", lib._gen)
-        object.__setattr__(self, "_kids", {})
+        object.__setattr__(self, "_kids", None)  # made when the first child is
         object.__setattr__(self, "_target", None)
         object.__setattr__(self, "_items", None)
         object.__setattr__(self, "_cached_value", _UNSET)
-        object.__setattr__(self, "_root", parent._root if parent is not None else str(key))
+        object.__setattr__(self, "_path", None)
+        object.__setattr__(self, "_names", None)
+        object.__setattr__(self, "_via", None)  # the reference this view was reached through
 
     # ------------------------------------------------------------------ chain
     def _layers(self) -> inh.Chain:
@@ -79,10 +81,11 @@ class Parameter:
                     raise WorkbenchError(f"'{self.path}' no longer exists")
             object.__setattr__(self, "_chain", chain)
             object.__setattr__(self, "_gen", lib._gen)
-            self._kids.clear()
+            object.__setattr__(self, "_kids", None)
             object.__setattr__(self, "_target", None)
             object.__setattr__(self, "_items", None)
             object.__setattr__(self, "_cached_value", _UNSET)
+            object.__setattr__(self, "_names", None)
         return self._chain
 
     def _ref_node(self) -> Node | None:
@@ -97,6 +100,7 @@ class Parameter:
             return target
         node = inh.decisive(chain)
         if node is None or node.ref is None:
+            object.__setattr__(self, "_target", self)  # not a reference: cached till an edit
             return self
         lib = self._lib
         mark = (id(node), self.path)
@@ -146,11 +150,23 @@ class Parameter:
         return None
 
     def _child_or_none(self, key: Key) -> Parameter | None:
+        kids = self._kids  # only a non-reference view holds kids
+        if kids is not None:
+            kid = kids.get(key)
+            if kid is not None and kid._gen == self._lib._gen and self._gen == kid._gen:
+                return kid
         res = self._resolved()
         if res is not self:
-            return res._child_or_none(key)
-        kid = self._kids.get(key)
-        if kid is not None and kid._gen == self._lib._gen:
+            # a child of what a reference stands for: the same parameter as reached
+            # from its own top-level, marked so an edit knows where it would land
+            target_kid = res._child_or_none(key)
+            if target_kid is None:
+                return None
+            kid = Parameter(self._lib, target_kid._parent, target_kid._key, target_kid._chain)
+            object.__setattr__(kid, "_via", self)
+            if self._kids is None:
+                object.__setattr__(self, "_kids", {})
+            self._kids[key] = kid
             return kid
         kind = inh.kind_of(self._chain)
         if kind == "nested" and key != NESTED_SLOT:
@@ -167,6 +183,8 @@ class Parameter:
         if chain is None:
             return None
         kid = Parameter(self._lib, self, key, chain)
+        if self._kids is None:
+            object.__setattr__(self, "_kids", {})
         self._kids[key] = kid
         return kid
 
@@ -175,8 +193,12 @@ class Parameter:
         if name == skip:
             return None
         res = self._resolved()
-        kind = inh.kind_of(res._layers())
-        if kind not in ("dictionary", "list"):
+        names = res._names
+        if names is None:  # the ids a reference can find here, cached till an edit
+            kind = inh.kind_of(res._layers())
+            names = frozenset(res.keys()) if kind in ("dictionary", "list") else frozenset()
+            object.__setattr__(res, "_names", names)
+        if name not in names:
             return None
         return res._child_or_none(name)
 
@@ -211,14 +233,21 @@ class Parameter:
     @property
     def path(self) -> str:
         """Dotted path from the top-level parameter, e.g. ``my_approach.skills[0].tool``."""
+        path = self._path
+        if path is not None:
+            return path
         if self._parent is None:
-            return str(self._key)
-        base = self._parent.path
-        if isinstance(self._key, int):
-            return f"{base}[{self._key}]"
-        if self._key == NESTED_SLOT:
-            return base
-        return f"{base}.{self._key}"
+            path = str(self._key)
+        else:
+            base = self._parent.path
+            if isinstance(self._key, int):
+                path = f"{base}[{self._key}]"
+            elif self._key == NESTED_SLOT:
+                path = base
+            else:
+                path = f"{base}.{self._key}"
+        object.__setattr__(self, "_path", path)
+        return path
 
     @property
     def kind(self) -> str | None:
@@ -271,7 +300,7 @@ class Parameter:
         if res._cached_value is not _UNSET:
             return _copy(res._cached_value)
         lib = res._lib
-        mark = (0, res.path)
+        mark = (1 if res._key == NESTED_SLOT else 0, res.path)  # a nested's child shares its path
         if mark in lib._resolving:  # a container whose value contains itself
             raise WorkbenchError(f"the value of {res.path} contains itself (through a "
                                  "reference)", res.where)
@@ -439,6 +468,16 @@ class _MetaParameter(Parameter):
     __slots__ = ()
 
     def _layers(self) -> inh.Chain:
+        lib = self._lib
+        if self._gen != lib._gen and self._parent is not None:
+            owner = self._parent._resolved()
+            base = (lib._meta_base, lib._globals["dictionary"])
+            object.__setattr__(self, "_chain", inh.meta_chain(owner._layers(), base))
+            object.__setattr__(self, "_gen", lib._gen)
+            object.__setattr__(self, "_kids", None)
+            object.__setattr__(self, "_target", None)
+            object.__setattr__(self, "_cached_value", _UNSET)
+            object.__setattr__(self, "_names", None)
         return self._chain
 
     @property

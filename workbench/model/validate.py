@@ -152,13 +152,25 @@ def _check_value(view: Parameter, node: Node, kind: str | None, report) -> None:
         return
     try:
         value = _parsed(node, kind)
-        r = view.meta["restrictions"]
-        problem = violation(value, r["enum"].value, r["min"].value, r["max"].value)
+        problem = restriction_problem(view, value)
     except WorkbenchError as err:
         report(err)
         return
     if problem:
         report(WorkbenchError(f"{node.describe()}: {problem}", node.where))
+
+
+def restriction_problem(view: Parameter, value: object) -> str | None:
+    """What is wrong with `value` under the view's meta restrictions, or None.
+
+    Most parameters restrict nothing: only chains whose meta edits
+    ``restrictions`` are looked up (the check runs for every value loaded).
+    """
+    if not any(layer.meta is not None and layer.meta.find_entry("restrictions") is not None
+               for layer in view._resolved()._layers()):
+        return None
+    r = view.meta["restrictions"]
+    return violation(value, r["enum"].value, r["min"].value, r["max"].value)
 
 
 def _check_nested(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
@@ -207,10 +219,37 @@ def _line(node: Node) -> str:
     return (node.where or "?").rsplit(":", 1)[-1]
 
 
+def _holds_references(lib: Library, chain: inh.Chain, memo: dict[int, bool]) -> bool:
+    """Whether any definition of a chain, or of what it inherits, holds a reference.
+
+    Values were parsed when loaded; a subtree without references has nothing
+    left to resolve, so the strict check need not walk it.
+    """
+    return any(_node_refs(lib, layer, memo) for layer in chain)
+
+
+def _node_refs(lib: Library, node: Node, memo: dict[int, bool]) -> bool:
+    key = id(node)
+    found = memo.get(key)
+    if found is not None:
+        return found
+    memo[key] = False  # prototype cycles were refused at load
+    found = node.ref is not None
+    for e in node.entries:
+        if found:
+            break
+        found = _node_refs(lib, e, memo)
+        if not found and e.proto is not None and e.proto in lib._globals:
+            found = _holds_references(lib, lib._global_chain(e.proto, e), memo)
+    memo[key] = found
+    return found
+
+
 def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
     """Resolve every reference reachable from the given top-level parameters."""
     problems: list[WorkbenchError] = []
     seen: set[str] = set()
+    memo: dict[int, bool] = {}
     for name in ids:
         view = lib._global_view(name)
         if view is None:
@@ -222,8 +261,32 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                 if v._ref_node() is not None:
                     v._resolved()
                     continue
-                kind = inh.kind_of(v._layers())
-                if kind in ("dictionary", "list", "nested"):
+                chain = v._layers()
+                if not _holds_references(lib, chain, memo):
+                    continue
+                kind = inh.kind_of(chain)
+                if kind == "dictionary":
+                    gc = lib._global_chain
+                    for k in reversed(inh.dict_keys(chain)):
+                        sub = inh.dict_child(chain, k, gc)
+                        if sub is None:
+                            continue
+                        node = inh.decisive(sub)
+                        sub_kind = inh.kind_of(sub)
+                        if (node is None or node.ref is None) and sub_kind is not None \
+                                and is_basic(sub_kind):
+                            continue  # a plain value: parsed when it was loaded or set
+                        stack.append(v._child(k))
+                elif kind == "nested":
+                    content = v.content
+                    declared = v.meta["type"].value
+                    if content is not None and declared and not content.is_a(declared):
+                        raise WorkbenchError(
+                            f"nested {v.path} must hold a {declared}, but it holds "
+                            f"{content._resolved().path} (a {content.prototype})",
+                            content.where if content.is_reference else v.where)
+                    stack.extend(reversed(list(v)))
+                elif kind == "list":
                     stack.extend(reversed(list(v)))
                 elif kind is not None:
                     v.value  # noqa: B018 - parse errors surface here
