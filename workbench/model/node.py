@@ -16,7 +16,7 @@ CLONE, TYPE, MEMBER, REFERENCE, PRIMITIVE = "clone", "type", "member", "referenc
 NESTED_SLOT = "*"  # the slot of a nested parameter's one child
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Node:
     """One definition. `tag` says how it relates to what it shadows:
 

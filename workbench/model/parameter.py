@@ -188,6 +188,20 @@ class Parameter:
         self._kids[key] = kid
         return kid
 
+    def _adopt(self, key: Key, chain: inh.Chain) -> Parameter:
+        """The child view for a chain the caller already computed (a dictionary child)."""
+        kids = self._kids
+        if kids is not None:
+            kid = kids.get(key)
+            if kid is not None and kid._gen == self._lib._gen:
+                return kid
+        else:
+            kids = {}
+            object.__setattr__(self, "_kids", kids)
+        kid = Parameter(self._lib, self, key, chain)
+        kids[key] = kid
+        return kid
+
     def _scope_lookup(self, name: str, skip: Key | None) -> Parameter | None:
         """A child found by name when resolving a reference (lists: items with an id)."""
         if name == skip:

@@ -276,7 +276,7 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                         if (node is None or node.ref is None) and sub_kind is not None \
                                 and is_basic(sub_kind):
                             continue  # a plain value: parsed when it was loaded or set
-                        stack.append(v._child(k))
+                        stack.append(v._adopt(k, sub))
                 elif kind == "nested":
                     content = v.content
                     declared = v.meta["type"].value
