@@ -378,3 +378,29 @@ def test_sub_skills_may_use_a_frame_their_parent_makes(tmp_path: Path) -> None:
     assert np.linalg.norm((start.inverse() * pose(result.frames["grip_point"])).translation) \
         < 2e-3
     assert "seq_start" not in s.tree
+
+
+def test_all_events_of_a_cycle_are_processed_in_order(tmp_path: Path) -> None:
+    f = tmp_path / "same_cycle.xml"
+    f.write_text("""<library>
+  <clone id="same_cycle" prototype="concurrency_skill">
+    <member id="skills">
+      <clone id="steps" prototype="sequence_skill">
+        <member id="skills">
+          <clone id="one" prototype="idle_duration"><member id="duration">0.1</member></clone>
+          <clone id="two" prototype="idle_duration"><member id="duration">0.1</member></clone>
+        </member>
+      </clone>
+      <clone id="guard" prototype="idle_duration">
+        <member id="duration">0.1</member>
+        <member id="monitors"><member id="timer"><member id="event">guard_done</member></member>
+        </member>
+      </clone>
+    </member>
+  </clone>
+</library>""")
+    result = Session(load("panda", f)).run("same_cycle", timeout=2)
+    assert result.event == "guard_done"
+    (t1, p1, e1), (t2, p2, e2) = result.trace.events
+    assert t1 == t2 and (p1.endswith("one"), e1) == (True, "succeeded")
+    assert (p2.endswith("guard"), e2) == (True, "guard_done")

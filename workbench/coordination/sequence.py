@@ -26,9 +26,9 @@ class SequenceSkill(CompositeSkill):
             return [self.children[self.current]]
         return []
 
-    def check(self, cycle: Cycle) -> tuple[Skill, str] | None:
+    def check(self, cycle: Cycle) -> list[tuple[Skill, str]]:
         if not self.children:
-            return self, "succeeded"
+            return [(self, "succeeded")]
         return super().check(cycle)
 
     def on_child_event(self, child: Skill, event: str, cycle: Cycle) -> str | None:

@@ -9,9 +9,10 @@ end of that cycle (`dispatch`).
 Rules this module decides where DESIGN is silent (each pinned by a test):
 
 - Monitors are checked in pre-order: a skill's own monitors before those of
-  its active sub-skills, sub-skills in their order; the first event found in
-  a cycle is the one processed, the others of that cycle are dropped (the
-  skills that raised them are usually stopped by it).
+  its active sub-skills, sub-skills in their order (a skill raises at most one
+  event a cycle: its first monitor whose condition holds). The cycle's events
+  are then processed one after another, each run-to-completion; an event
+  whose skill was stopped (or restarted) by an earlier one is dropped.
 - A skill's tasks come before its sub-skills' tasks in the priority order.
 - An undefined monitor ``event`` is ``succeeded``.
 - A plain ``skill`` may not hold sub-skills: compose with ``sequence_skill``,
@@ -78,6 +79,7 @@ class Skill:
                             if "feature_chains" in p and "robot_chains" in p]
         self.task_params = list(param["tasks"])
         self.active = False
+        self.starts = 0  # how often it started: an event of an earlier run is stale
         self.started_at = 0.0
         self.loops: list[KinematicLoop] = []
         self.tasks: list[Any] = []
@@ -157,6 +159,7 @@ class Skill:
     def start(self, cycle: Cycle) -> None:
         """Scripts start, loops and tasks are built on the current frames, monitors reset."""
         self.active = True
+        self.starts += 1
         self.started_at = cycle.time
         cycle.skill = self
         for s in self.scripts:
@@ -199,18 +202,19 @@ class Skill:
         for child in self.active_children():
             child.step(cycle)
 
-    def check(self, cycle: Cycle) -> tuple[Skill, str] | None:
-        """The first event raised in this cycle (own monitors, then sub-skills')."""
+    def check(self, cycle: Cycle) -> list[tuple[Skill, str]]:
+        """The events raised in this cycle, in pre-order: this skill's (its first
+        monitor whose condition holds), then its active sub-skills'."""
         cycle.skill = self
+        found: list[tuple[Skill, str]] = []
         for m in self.monitors:
             event = m.check(cycle)
             if event is not None:
-                return self, event
+                found.append((self, event))
+                break
         for child in self.active_children():
-            found = child.check(cycle)
-            if found is not None:
-                return found
-        return None
+            found.extend(child.check(cycle))
+        return found
 
     def stop(self, cycle: Cycle) -> None:
         """Active sub-skills stop, then monitors and scripts (in reverse order)."""

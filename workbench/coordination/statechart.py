@@ -66,9 +66,9 @@ class StatechartSkill(CompositeSkill):
     def active_children(self) -> list[Skill]:
         return [self.current] if self.active and self.current is not None else []
 
-    def check(self, cycle: Cycle) -> tuple[Skill, str] | None:
+    def check(self, cycle: Cycle) -> list[tuple[Skill, str]]:
         if self.current is None:
-            return self, "succeeded"
+            return [(self, "succeeded")]
         return super().check(cycle)
 
     def on_child_event(self, child: Skill, event: str, cycle: Cycle) -> str | None:

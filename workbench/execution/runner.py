@@ -108,7 +108,7 @@ class Runner:
         try:
             self.root.step(cycle)
             t2 = clock()
-            found = self.root.check(cycle)
+            found = [(skill, event, skill.starts) for skill, event in self.root.check(cycle)]
         except Exception as err:  # noqa: BLE001 - a monitor's or script's bug
             self._fail(err)
             self.robot.wait_cycle()
@@ -127,7 +127,7 @@ class Runner:
         if not result.ok:
             qdot = self._zero
             culprit = order[0][0] if order else self.root
-            found = (culprit, "error")
+            found = [(culprit, "error", culprit.starts)]  # before any other event
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
         self.last_qdot = qdot
@@ -138,8 +138,9 @@ class Runner:
                 errors.update(task.errors)
             self.trace.append(self.time, self._path, state.q, qdot, cycle.wrench, errors,
                               result)
-        if found is not None:
-            source, event = found
+        for source, event, starts in found:  # run-to-completion, one after another
+            if self.done or not _still_running(source, starts):
+                continue
             self.trace.events.append((self.time, source.path, event))
             try:
                 final = dispatch(source, event, cycle)
@@ -241,6 +242,18 @@ class Runner:
             message = f"timed out after {self.time:.3f} s in {self.root.active_path()}"
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
                          bodies, max_wrench, message, status)
+
+
+def _still_running(skill: Skill, starts: int) -> bool:
+    """Whether the skill that raised an event still runs as it did when it raised it."""
+    if skill.starts != starts:
+        return False
+    s: Skill | None = skill
+    while s is not None:
+        if not s.active:
+            return False
+        s = s.parent
+    return True
 
 
 def _pose(value: Any) -> dict[str, list[float]]:
