@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .errors import WorkbenchError
+from .errors import Problems, WorkbenchError
 from .instantiate import implementation_class
 from .model import Library, Parameter, conventions
 from .model.validate import missing_required
@@ -35,15 +35,7 @@ class Warning_:
 
 def static_problems(lib: Library, ids: list[str]) -> list[WorkbenchError]:
     """Errors in the given top-level parameters that a run would meet."""
-    problems: list[WorkbenchError] = []
-    seen: set[str] = set()
-
-    def report(err: WorkbenchError) -> None:
-        for p in err.problems:
-            key = f"{p.where}|{p.message}"
-            if key not in seen:
-                seen.add(key)
-                problems.append(p)
+    report = Problems()
 
     for name in ids:
         stack: list[Parameter] = [lib[name]]
@@ -59,8 +51,8 @@ def static_problems(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                 if v.kind in ("dictionary", "list", "nested"):
                     stack.extend(reversed(list(v)))
             except WorkbenchError as err:
-                report(err)
-    return problems
+                report.add(err)
+    return report.items
 
 
 def _check_skill(skill: Parameter) -> None:

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from . import SKILLS, robot_descriptor
-from .errors import WorkbenchError
+from .errors import Problems, WorkbenchError
 from .model import Library, Parameter
 from .model.values import is_basic
 
@@ -50,11 +50,11 @@ def cmd_check(args: argparse.Namespace) -> int:
     from .checks import static_problems, warnings
 
     lib = _library(args.paths, args.robot)
-    problems = lib.check(strict=True)
-    problems += [p for p in static_problems(lib, lib.ids())
-                 if all(p.where != q.where or p.message != q.message for q in problems)]
+    problems = Problems()
+    for err in lib.check(strict=True) + static_problems(lib, lib.ids()):
+        problems.add(err)
     if problems:
-        raise WorkbenchError.several(problems)
+        raise WorkbenchError.several(problems.items)
     given = _given_ids(lib, args.paths)
     found = warnings(lib, given)
     for w in found:

@@ -38,3 +38,27 @@ class WorkbenchError(Exception):
             return problems[0]
         err = cls(problems[0].message, problems[0].where, problems)
         return err
+
+
+class Problems:
+    """Collects problems for one report: each place-and-message once, in order.
+
+    >>> found = Problems(); found.add(WorkbenchError("x", "a.xml:1")); len(found)
+    1
+    """
+
+    def __init__(self) -> None:
+        self.items: list[WorkbenchError] = []
+        self._seen: set[tuple[str | None, str]] = set()
+
+    def add(self, err: WorkbenchError) -> None:
+        for p in err.problems:
+            key = (p.where, p.message)
+            if key not in self._seen:
+                self._seen.add(key)
+                self.items.append(p)
+
+    __call__ = add  # usable where a `report(err)` callback is expected
+
+    def __len__(self) -> int:
+        return len(self.items)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from ..errors import WorkbenchError
+from ..errors import Problems, WorkbenchError
 from . import inheritance as inh
 from .node import CLONE, MEMBER, NESTED_SLOT, REFERENCE, TYPE, Node
 from .parameter import Parameter, _parsed
@@ -25,15 +25,7 @@ if TYPE_CHECKING:
 
 
 def validate(lib: Library, ids: list[str]) -> list[WorkbenchError]:
-    problems: list[WorkbenchError] = []
-    seen: set[str] = set()
-
-    def report(err: WorkbenchError) -> None:
-        for p in err.problems:
-            key = f"{p.where}|{p.message}"
-            if key not in seen:
-                seen.add(key)
-                problems.append(p)
+    report = Problems()
 
     for name in ids:
         node = lib._globals[name]
@@ -45,7 +37,7 @@ def validate(lib: Library, ids: list[str]) -> list[WorkbenchError]:
         view = lib._global_view(name)
         assert view is not None
         _walk(lib, view, node, report)
-    return problems
+    return report.items
 
 
 def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
@@ -247,8 +239,7 @@ def _node_refs(lib: Library, node: Node, memo: dict[int, bool]) -> bool:
 
 def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
     """Resolve every reference reachable from the given top-level parameters."""
-    problems: list[WorkbenchError] = []
-    seen: set[str] = set()
+    found = Problems()
     memo: dict[int, bool] = {}
     for name in ids:
         view = lib._global_view(name)
@@ -291,12 +282,8 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                 elif kind is not None:
                     v.value  # noqa: B018 - parse errors surface here
             except WorkbenchError as err:
-                for p in err.problems:
-                    key = f"{p.where}|{p.message}"
-                    if key not in seen:
-                        seen.add(key)
-                        problems.append(p)
-    return problems
+                found.add(err)
+    return found.items
 
 
 def missing_required(view: Parameter) -> list[WorkbenchError]:
