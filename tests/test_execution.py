@@ -404,3 +404,13 @@ def test_all_events_of_a_cycle_are_processed_in_order(tmp_path: Path) -> None:
     (t1, p1, e1), (t2, p2, e2) = result.trace.events
     assert t1 == t2 and (p1.endswith("one"), e1) == (True, "succeeded")
     assert (p2.endswith("guard"), e2) == (True, "guard_done")
+
+
+@pytest.mark.parametrize("method", ["sequential", "weighted"])
+def test_the_other_solvers_run_the_same_skill(method: str) -> None:
+    result = Session(load(), method=method).run("my_approach", timeout=20)
+    assert result.event == "succeeded"
+    assert np.linalg.norm(relative(result.frames, "component_1", "grip_point").translation) \
+        < 1e-3
+    with pytest.raises(wb.WorkbenchError, match="solver method 'fastest'"):
+        Session(load(), method="fastest").run("my_approach")

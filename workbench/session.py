@@ -44,13 +44,16 @@ class Session:
         rate: control rate in Hz (100–1000).
         perturb: ``{body: (dx, dy, dz)}`` displacements of workpieces.
         realtime: pace the simulation to the wall clock (for watching).
+        method: the solver: ``hierarchical`` (strict priorities, DAQP, the default),
+            ``sequential`` (a cascade of QPs) or ``weighted`` (the same tasks
+            through one ``mink.solve_ik``, for comparison).
         robot_options: passed to `MujocoRobot` (noise, bias, seed, peripherals).
     """
 
     def __init__(self, library: Library, scene: str = "tabletop", rate: float = 250.0,
                  perturb: dict[str, tuple[float, float, float]] | None = None,
                  realtime: bool = False, robot: str | None = None,
-                 **robot_options: Any) -> None:
+                 method: str = "hierarchical", **robot_options: Any) -> None:
         from .robot import MujocoRobot
         from .sim.scene import build_kinematic_model
 
@@ -68,6 +71,7 @@ class Session:
                                  **robot_options)
         self.tree = FrameTree(build_kinematic_model(name, scene),
                               self.robot_param["joints"].value)
+        self.method = method
         self.runner: Runner | None = None
         self.breakpoints: set[str] = set()
         self.paused_on: str | None = None
@@ -103,7 +107,8 @@ class Session:
             self.robot.reset()
             for name in list(self.tree.temporary_frames()):
                 self.tree.remove_frame(name)
-        self.runner = Runner(param, self.robot_param, self.robot, self.tree)
+        self.runner = Runner(param, self.robot_param, self.robot, self.tree,
+                             method=self.method)
         self.runner.observers.extend(self.observers)
         self.breakpoints = set(breakpoints)
         known = events_of(self.runner.root)

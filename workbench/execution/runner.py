@@ -50,8 +50,16 @@ class Runner:
         self.record = record
         self.build = BuildContext(tree, robot_param)
         self.root: Skill = build_skill(skill, self.build)
-        self.stack = Stack.from_robot(robot_param, tree, method=method, report=report_levels,
-                                      acceleration=True)
+        if method not in ("hierarchical", "sequential", "weighted"):
+            raise WorkbenchError(f"solver method '{method}': use hierarchical, sequential or "
+                                 "weighted")
+        self.stack = Stack.from_robot(robot_param, tree, report=report_levels, acceleration=True,
+                                      method="sequential" if method == "sequential"
+                                      else "hierarchical")
+        self.weighted = None
+        if method == "weighted":  # for comparison: the same tasks through mink.solve_ik
+            from ..control.weighted import WeightedSolver
+            self.weighted = WeightedSolver(self.stack)
         self.dt = robot.period
         self.trace = Trace()
         self.cycle: Cycle | None = None
@@ -121,7 +129,8 @@ class Runner:
             self._path = self.root.active_path()
         order = self._order
         t3 = clock()
-        result = self.stack.solve(self._levels, self.dt, update=False)
+        result = (self.stack.solve(self._levels, self.dt, update=False) if self.weighted is None
+                  else self._solve_weighted())
         t4 = clock()
         qdot = result.qdot
         if not result.ok:
@@ -167,6 +176,18 @@ class Runner:
         for observer in self.observers:
             observer(self)
         return self.event if self.done else None
+
+    def _solve_weighted(self) -> Any:
+        from ..control.stack import SolveResult
+
+        assert self.weighted is not None
+        try:
+            qdot = self.weighted.solve(self.weighted.weigh(self._levels), self.dt)
+        except Exception as err:  # noqa: BLE001 - mink raises when its QP has no solution
+            return SolveResult(self._zero.copy(), False, f"mink.solve_ik failed: {err}")
+        if not np.all(np.isfinite(qdot)):
+            return SolveResult(self._zero.copy(), False, "mink.solve_ik returned NaN")
+        return SolveResult(qdot, True, "optimal (weighted)")
 
     def _fail(self, err: Exception) -> None:
         """A skill's start, step or stop raised mid-run: command zero velocity, stop
