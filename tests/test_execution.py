@@ -414,3 +414,26 @@ def test_the_other_solvers_run_the_same_skill(method: str) -> None:
         < 1e-3
     with pytest.raises(wb.WorkbenchError, match="solver method 'fastest'"):
         Session(load(), method="fastest").run("my_approach")
+
+
+def test_joint_motion_reaches_its_joint_positions(tmp_path: Path) -> None:
+    target = [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.5]
+    f = tmp_path / "bend.xml"
+    f.write_text('<library><clone id="bend" prototype="joint_motion">'
+                 f'<member id="positions">{", ".join(map(str, target))}</member>'
+                 '</clone></library>')
+    s = Session(load("panda", f))
+    result = s.run("bend", timeout=10)
+    assert result.event == "succeeded"
+    assert np.allclose(s.robot.read().q, target, atol=3e-3)
+
+
+def test_move_home_on_either_robot(session: Session) -> None:
+    home = np.asarray(session.robot_param["home"].value)
+    session.robot.reset()
+    session.start("up_5cm", reset=False)
+    session.resume(timeout=10)  # away from home first
+    assert np.max(np.abs(session.robot.read().q - home)) > 0.01
+    result = session.run("move_home", timeout=10, reset=False)
+    assert result.event == "succeeded"
+    assert np.allclose(session.robot.read().q, home, atol=3e-3)

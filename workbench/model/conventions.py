@@ -5,7 +5,10 @@
 - undefined ``offsets`` (a task's ``desired``) means zeros;
 - a per-coordinate list (``errors``, ``desired``) as long as *all* feature
   coordinates is indexed by coordinate name; one as long as the selected
-  coordinates, by position.
+  coordinates, by position;
+- (a workbench extension) a monitor's ``errors`` of a single value is the
+  threshold of every watched coordinate — so one joint-space skill serves arms
+  with any number of joints.
 
 >>> conventions.errors_by_coordinate(lib["my_lin_motion"], monitor)   # doctest: +SKIP
 {'z': 0.001}
@@ -69,7 +72,10 @@ def desired_by_coordinate(skill: Parameter, task: Parameter) -> dict[str, float]
 
 
 def errors_by_coordinate(skill: Parameter, monitor: Parameter) -> dict[str, float]:
-    """A control-error monitor's thresholds by coordinate."""
+    """A control-error monitor's thresholds by coordinate (one value: for all)."""
+    given = monitor["errors"].value
+    if given is not None and len(given) == 1:
+        return dict.fromkeys(selected(skill, monitor["coordinates"]), given[0])
     return per_coordinate(skill, monitor["coordinates"], monitor["errors"], None)
 
 
