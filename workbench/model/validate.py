@@ -278,7 +278,10 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                             content.where if content.is_reference else v.where)
                     stack.extend(reversed(list(v)))
                 elif kind == "list":
-                    stack.extend(reversed(list(v)))
+                    items = v._list_items()
+                    for i in range(len(items) - 1, -1, -1):
+                        it = items[i]
+                        stack.append(v._adopt(it.id if it.id is not None else i, it.chain))
                 elif kind is not None:
                     v.value  # noqa: B018 - parse errors surface here
             except WorkbenchError as err:
