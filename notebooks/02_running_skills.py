@@ -197,8 +197,8 @@ print("paused on:", s.paused_on, "at", round(paused.sim_time, 3), "s")
 print("active:   ", s.active)
 
 # %% [markdown]
-# The run has not ended (`paused.event` is `None`): `above` is done and `onto`
-# is running, stopped between two cycles. `onto` leaves its `offsets`
+# The run has not ended (`paused.event` is `None`, `paused.status` is
+# `"paused"`): `above` is done and `onto` is running, stopped between two cycles. `onto` leaves its `offsets`
 # undefined, so it aims at the part itself. Give it an offset of 2 cm above
 # the part instead — an ordinary edit, as in notebook 01:
 
