@@ -56,4 +56,8 @@ def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJo
     if name == "Session":
         from .session import Session
         return Session
+    if name in ("instantiate", "checks", "session", "kinematics", "control", "coordination",
+                "robot", "sim", "execution", "components"):
+        import importlib
+        return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'workbench' has no attribute '{name}'")
