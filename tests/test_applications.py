@@ -43,8 +43,11 @@ def test_peg_in_hole_inserts_at_least_20mm(lib: wb.Library, perturb) -> None:
     assert result.event == "succeeded", result.message
     rel = pose(result.bodies["hole_block"]).inverse() * pose(result.bodies["peg"])
     assert rel.translation[2] <= -0.020                    # the tip is 20 mm deep (truth)
+    assert rel.translation[2] > -0.028                     # by the insertion, not the bottom
     assert np.linalg.norm(rel.translation[:2]) < 0.0005    # and inside the hole
     assert result.max_wrench["force"] < 60
+    # the force-controlled insertion did the last part: its depth monitor ended the run
+    assert result.trace.events[-1][1].endswith("insert.skills.deep")
 
 
 def test_top_hat_rail_latches_the_block(lib: wb.Library) -> None:

@@ -64,12 +64,26 @@
           </member>
         </member>
       </clone>
+      <!-- down to contact; a well-aligned peg enters without touching: then the approach
+           ends once the tip is 2 mm inside, and the force-controlled insertion takes over -->
       <clone id="touch" prototype="guarded_approach">
         <member id="tool" reference_id="tool"/>
         <member id="target" reference_id="target"/>
         <member id="axes">z</member>
         <member id="velocity">-0.01</member>
         <member id="threshold">5.0</member>
+        <member id="skills">
+          <member id="guard">
+            <member id="monitors">
+              <clone id="entered" prototype="threshold_monitor">
+                <member id="coordinate">z</member>
+                <member id="comparison">less</member>
+                <member id="threshold">-0.002</member>
+                <member id="event">succeeded</member>
+              </clone>
+            </member>
+          </member>
+        </member>
       </clone>
       <clone id="insert" prototype="compliant_insert">
         <member id="tool" reference_id="tool"/>

@@ -155,18 +155,37 @@ class Stack:
         """q̇ bounds at the tree's configuration: velocity and position limits."""
         q = self._qpos[self._qpos_index]
         lo, hi = self.bounds
-        gain = self.limit_gain / dt
-        np.multiply(self.lower - q, gain, out=lo)
-        np.multiply(self.upper - q, gain, out=hi)
-        np.maximum(lo, -self.velocity_limit, out=lo)
-        np.minimum(hi, self.velocity_limit, out=hi)
-        # outside a limit: head back, at most at full speed
-        np.maximum(hi, -self.velocity_limit, out=hi)
-        np.minimum(lo, hi, out=lo)
-        if self.acceleration_limit is not None:
+        if self.acceleration_limit is None:
+            gain = self.limit_gain / dt
+            np.multiply(self.lower - q, gain, out=lo)
+            np.multiply(self.upper - q, gain, out=hi)
+            np.maximum(lo, -self.velocity_limit, out=lo)
+            np.minimum(hi, self.velocity_limit, out=hi)
+            # outside a limit: head back, at most at full speed
+            np.maximum(hi, -self.velocity_limit, out=hi)
+            np.minimum(lo, hi, out=lo)
+        else:
+            a = self.acceleration_limit
+            step = a * dt
+            # braking distance: never faster towards a limit than can still stop before
+            # it decelerating at `a`. The cycles of braking cover at most
+            # dt (v + (v - a dt) + ...) <= dt (v²/(2 a dt) + v), so v <= a dt
+            # (sqrt(1 + 2 d / (a dt²)) - 1): the limit is met without passing it and
+            # without a step larger than a dt. Outside a limit: do not go further out.
+            d_up = np.maximum(self.upper - q, 0.0)
+            d_lo = np.maximum(q - self.lower, 0.0)
+            np.minimum(self.velocity_limit, step * (np.sqrt(1.0 + 2.0 * d_up / (step * dt)) - 1.0),
+                       out=hi)
+            np.maximum(-self.velocity_limit,
+                       -step * (np.sqrt(1.0 + 2.0 * d_lo / (step * dt)) - 1.0), out=lo)
+            outside_up, outside_lo = q > self.upper, q < self.lower
+            hi[outside_up] = np.minimum(0.0, self.previous[outside_up] + step[outside_up])
+            lo[outside_lo] = np.maximum(0.0, self.previous[outside_lo] - step[outside_lo])
+            np.clip(hi, -self.velocity_limit, self.velocity_limit, out=hi)
+            np.clip(lo, -self.velocity_limit, self.velocity_limit, out=lo)
+            np.minimum(lo, hi, out=lo)
             # no velocity step larger than a·dt; the position bounds above win where
-            # the two disagree (braking for a limit beats smoothness)
-            step = self.acceleration_limit * dt
+            # the two disagree (only when a limit is already passed)
             acc_lo = self.previous - step
             acc_hi = self.previous + step
             np.clip(acc_lo, lo, hi, out=acc_lo)

@@ -52,6 +52,17 @@ ANGLES = frozenset({"roll", "pitch", "yaw", "theta", "azimuth", "elevation"})
 """Coordinates whose errors are wrapped to [-pi, pi]."""
 
 
+def _force_assigned(param: Any, coordinate: str) -> bool:
+    """Whether a task's coordinate is force controlled (its desired value is a torque)."""
+    for assignment in param["controller_assignments"]:
+        listed = assignment["coordinates"].value if "coordinates" in assignment else None
+        content = assignment["controller"].content if "controller" in assignment else None
+        if (listed is None or coordinate in listed) and content is not None \
+                and content.is_a("force_controller"):
+            return True
+    return False
+
+
 def wrap(angle: np.ndarray) -> np.ndarray:
     """Angles mapped to [-pi, pi)."""
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
@@ -164,6 +175,14 @@ class Task(mink.Task):
             desired = conventions.desired_by_coordinate(skill, param)
         except WorkbenchError as err:
             raise _at_value(err, param["desired"]) from None
+        pitch = desired.get("pitch")
+        if pitch is not None and abs(pitch) > np.pi / 2 and not _force_assigned(param, "pitch"):
+            # rpy's pitch lies in [-pi/2, pi/2]: such a target could never be reached
+            raise _at_value(WorkbenchError(
+                f"{param['desired'].path}: a pitch of {pitch:g} rad lies outside "
+                "[-pi/2, pi/2], where roll-pitch-yaw coordinates never reach it; give the "
+                "same orientation with |pitch| <= pi/2 (roll and yaw turned by pi)"),
+                param["desired"]) from None
         every = set(conventions.feature_coordinates(skill)) | known
         problems: list[WorkbenchError] = []
         controllers: list[tuple[list[str], Controller]] = []
