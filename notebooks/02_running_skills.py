@@ -198,9 +198,10 @@ print("active:   ", s.active)
 
 # %% [markdown]
 # The run has not ended (`paused.event` is `None`, `paused.status` is
-# `"paused"`): `above` is done and `onto` is running, stopped between two cycles. `onto` leaves its `offsets`
-# undefined, so it aims at the part itself. Give it an offset of 2 cm above
-# the part instead — an ordinary edit, as in notebook 01:
+# `"paused"`): `above` is done and `onto` is running, stopped between two
+# cycles. `onto` leaves its `offsets` undefined, so it aims at the part itself.
+# Give it an offset of 2 cm above the part instead — an ordinary edit, as in
+# notebook 01:
 
 # %%
 onto = lib["my_approach"].skills["onto"]
