@@ -56,28 +56,28 @@ class Explanation:
 
 
 def explain(view: Parameter) -> Explanation:
+    """The definitions read for `view`'s value: each reference hop, then the
+    definition that set the value (or declared it, when undefined)."""
+    from .references import resolve
+
     steps: list[Step] = []
     current = view
-    for _ in range(64):
+    for _ in range(64):  # reference cycles are refused when resolved
         chain = current._layers()
         node = inh.decisive(chain)
-        if node is not None and node.ref is not None:
-            steps.append(Step(current.path, f"reference '{node.ref}'", node.where, node.top))
-            current = current._resolved()
-            # the target itself may be shown as a further step
-            chain = current._layers()
-            node = inh.decisive(chain)
-            if node is not None and node.ref is not None:
-                continue
-        if node is not None and node.has_value:
-            steps.append(Step(current.path, "set", node.where, node.top))
-        else:
-            first = chain[0]
-            steps.append(Step(current.path, "undefined; declared", _declared(chain).where,
-                              _declared(chain).top) if inh.kind_of(chain) and
-                         _is_basic(chain) else Step(current.path, "defined", first.where,
-                                                    first.top))
-        break
+        if node is None or node.ref is None:
+            break
+        steps.append(Step(current.path, f"reference '{node.ref}'", node.where, node.top))
+        current = resolve(current, node)  # one hop: every reference on the way is shown
+    chain = current._layers()
+    node = inh.decisive(chain)
+    if node is not None and node.has_value:
+        steps.append(Step(current.path, "set", node.where, node.top))
+    elif _is_basic(chain):
+        declared = _declared(chain)
+        steps.append(Step(current.path, "undefined; declared", declared.where, declared.top))
+    else:
+        steps.append(Step(current.path, "defined", chain[0].where, chain[0].top))
     return Explanation(view.path, view.value, steps)
 
 
