@@ -66,3 +66,27 @@ def test_a_pitch_beyond_90_degrees_is_refused_at_its_line(tmp_path: Path) -> Non
     with pytest.raises(wb.WorkbenchError, match=r"tilt.xml:5: error: .*a pitch of 1.65 rad "
                        r"lies outside \[-pi/2, pi/2\]"):
         Session(lib).run("tilt", timeout=1)
+
+
+def test_on_the_simulated_robot_a_limit_is_met_by_braking(setup) -> None:  # noqa: ANN001
+    from workbench.control.controllers import PositionController
+    from workbench.robot import MujocoRobot
+
+    lib, tree = setup
+    robot = MujocoRobot("panda", "tabletop", rate=250)
+    stack = Stack.from_robot(lib["robot"], tree, acceleration=True)
+    task = JointTask(tree, ["panda_joint6"], [-1.0], PositionController(gain=50,
+                                                                        max_velocity=10))
+    a = stack.acceleration_limit
+    assert a is not None
+    previous, lowest = np.zeros(7), np.inf
+    for _ in range(500):
+        result = stack.solve([[task]], robot.period, q=robot.read().q)
+        # the servo's measured q lags its target: the bounds follow the commanded one
+        assert np.all(np.abs(result.qdot - previous) <= a * robot.period + 1e-9)
+        previous = result.qdot
+        robot.command(result.qdot)
+        robot.wait_cycle()
+        lowest = min(lowest, robot.read().q[5])
+    assert lowest >= stack.lower[5] - 1e-3
+    assert robot.read().q[5] == pytest.approx(stack.lower[5], abs=2e-3)

@@ -43,6 +43,8 @@ from workbench.control.task import Task
 from workbench.errors import WorkbenchError
 from workbench.kinematics.frames import FrameTree
 
+_RESYNC = 0.05  # rad: a commanded position this far from the measured one is dropped
+
 
 @dataclass(slots=True)
 class SolveResult:
@@ -112,6 +114,11 @@ class Stack:
                                    _vector("acceleration_limit", acceleration_limit, n))
         self.previous = np.zeros(n)
         """The q̇ of the last solve (acceleration bounds are relative to it)."""
+        self.commanded: np.ndarray | None = None
+        """With acceleration limits: the joint positions the commands integrate to (the
+        servo's target). The joint limits bound it, not the measured q, which lags it
+        (a stiff servo trails by tens of milliseconds): else braking for a limit
+        would start late and end in a velocity step."""
         self.sensor_frame = sensor_frame
         self.solver = PrioritySolver(n, method, tolerance)
         self.report = report
@@ -167,6 +174,10 @@ class Stack:
         else:
             a = self.acceleration_limit
             step = a * dt
+            c = self.commanded
+            if c is None or np.max(np.abs(c - q)) > _RESYNC:
+                c = self.commanded = q.copy()  # start, or the servo lost its target
+            q = c
             # braking distance: never faster towards a limit than can still stop before
             # it decelerating at `a`. The cycles of braking cover at most
             # dt (v + (v - a dt) + ...) <= dt (v²/(2 a dt) + v), so v <= a dt
@@ -196,6 +207,7 @@ class Stack:
     def reset(self, qdot: np.ndarray | None = None) -> None:
         """Forget the last command (the robot is at rest, or moves at `qdot`)."""
         self.previous[:] = 0.0 if qdot is None else qdot
+        self.commanded = None
 
     def update(self, levels: Sequence[Sequence[Task]], dt: float,
                wrench: np.ndarray | None = None) -> None:
@@ -245,6 +257,8 @@ class Stack:
                                                       names, eager)
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
         self.previous[:] = qdot if ok else 0.0
+        if self.commanded is not None:
+            self.commanded += self.previous * dt
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
         # "lazy": keep copies of this cycle's rows for a report computed when read
