@@ -328,7 +328,7 @@ class MujocoRobot(RobotInterface):
 
     def gripper_moving(self) -> bool:
         v = self.data.qvel
-        speed = abs(float(sum(v[i] for i in self._finger_dadr))) / len(self._finger_dadr)
+        speed = max(abs(float(v[i])) for i in self._finger_dadr)  # any finger still moving
         if speed > GRIPPER_STILL:
             return True
         recent = self.data.time - self._grip_time < GRIPPER_SETTLE
