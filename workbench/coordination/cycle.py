@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,7 +30,6 @@ class Cycle:
     tare: np.ndarray = field(default_factory=lambda: np.zeros(6))
     skill: Skill | None = None
     log: list[str] = field(default_factory=list)
-    extras: dict[str, Any] = field(default_factory=dict)
 
     @property
     def wrench(self) -> np.ndarray:

@@ -3,8 +3,8 @@
 Lifecycle: ``start`` (scripts start, kinematic loops and tasks are built,
 monitors reset) → ``step`` each cycle (loops evaluated, tasks updated) →
 ``stop`` (scripts stop, e.g. temporary frames removed). Monitors raise
-events; the run processes the first event of a cycle run-to-completion at the
-end of that cycle (`dispatch`).
+events; the run processes a cycle's events one after another, each
+run-to-completion, at the end of that cycle (`dispatch`).
 
 Rules this module decides where DESIGN is silent (each pinned by a test):
 
@@ -242,12 +242,6 @@ class Skill:
         for child in self.active_children():
             out.extend(child.task_order())
         return out
-
-    def active_leaves(self) -> list[Skill]:
-        kids = self.active_children()
-        if not kids:
-            return [self]
-        return [leaf for k in kids for leaf in k.active_leaves()]
 
     def active_path(self) -> str:
         """``my_approach/above``: the active skills from here down (``|`` between parallel)."""

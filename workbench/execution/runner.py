@@ -7,8 +7,8 @@ Each cycle, at the control rate:
 3. monitors are checked (pre-order, see `workbench.coordination.skill`);
 4. the strict-priority stack solves for q̇ — on failure q̇ = 0 this same cycle
    and the event ``error`` is raised by the highest-priority active skill;
-5. q̇ is commanded; the first event of the cycle is processed
-   run-to-completion (skills stop, the next ones start);
+5. q̇ is commanded; the cycle's events are processed one after another,
+   each run-to-completion (skills stop, the next ones start);
 6. the robot advances one period (physics substeps; paced to real time if asked).
 
 The run ends when the root skill ends with an event, or at the timeout.
@@ -72,7 +72,6 @@ class Runner:
         self.stopped_in: str | None = None
         self.failure: WorkbenchError | None = None
         """What made the run end with ``error`` when a skill failed to start or stop."""
-        self.last_qdot = np.zeros(tree.n_joints)
         self.last_result: Any = None
         self.wall = 0.0
         self.timing = dict.fromkeys(("robot", "evaluate", "coordination", "solve"), 0.0)
@@ -139,7 +138,6 @@ class Runner:
             found = [(culprit, "error", culprit.starts)]  # before any other event
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
-        self.last_qdot = qdot
         self.last_result = result
         if self.record:
             errors: dict[str, float] = {}
@@ -281,12 +279,3 @@ def _pose(value: Any) -> dict[str, list[float]]:
     pos, quat = value
     return {"pos": [float(x) for x in pos], "quat": [float(x) for x in quat]}
 
-
-def check_frames(skill: Skill, tree: FrameTree) -> None:
-    """Every frame a skill tree names exists (raised at build already; kept for tools)."""
-    for s in skill.walk():
-        for loop in s.loops:
-            for chain in (*loop.robot_chains, *loop.feature_chains):
-                for name in (chain.base, chain.tip):
-                    if name not in tree:
-                        raise WorkbenchError(f"unknown frame '{name}'", chain.where)

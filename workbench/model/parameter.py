@@ -36,8 +36,8 @@ Key = str | int
 # Names of the API; a child with one of these ids is reached by item (p["value"]).
 _API = frozenset({
     "value", "id", "path", "kind", "where", "prototype", "meta", "clone", "explain", "diff",
-    "to_xml", "keys", "items", "is_reference", "reference_id", "library", "content",
-    "is_defined", "children", "get", "undefined", "is_a",
+    "to_xml", "keys", "is_reference", "reference_id", "library", "content",
+    "is_defined", "children", "get", "is_a",
 })
 
 

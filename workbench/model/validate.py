@@ -84,7 +84,7 @@ def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: A
             else:
                 _walk(lib, content, e, report)
         return
-    for pos, e in enumerate(node.entries):
+    for e in node.entries:
         if kind == "dictionary":
             if e.id is None:
                 report(WorkbenchError(
@@ -98,7 +98,6 @@ def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: A
                 if key is None:
                     continue
             _walk_entry(lib, view, e, key, report)
-        del pos
 
 
 def _walk_entry(lib: Library, parent: Parameter, e: Node, key: str | int | None,
