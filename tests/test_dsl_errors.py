@@ -227,3 +227,12 @@ def test_edits_through_a_reference_are_refused_naming_where_they_would_land() ->
                        r"reference 'robot.chain'"):
         chain.tip = "panda_link7"
     assert lib["robot"].chain.tip.value == "panda_flange"
+
+
+def test_a_visibility_must_be_one_of_the_four(tmp_path: Path) -> None:
+    f = tmp_path / "vis.xml"
+    f.write_text('<library>\n<type id="t" prototype="float">\n  <meta>\n'
+                 '    <member id="visibility">hiden</member>\n  </meta>\n</type>\n</library>')
+    with pytest.raises(wb.WorkbenchError, match=r"vis.xml:4: error: .*'hiden' is not one of "
+                       "required, basic, expert, hidden"):
+        wb.load(f)

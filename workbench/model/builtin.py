@@ -6,10 +6,11 @@ Only these are built in; every other prototype (`monitor`, `skill`, `task`,
 
 from __future__ import annotations
 
-from .node import CLONE, PRIMITIVE, Node
+from .node import CLONE, MEMBER, PRIMITIVE, Node
 from .values import ALL_KINDS
 
 BUILTIN_WHERE = "<built-in>"
+VISIBILITIES = ("required", "basic", "expert", "hidden")
 
 
 def primitives() -> dict[str, Node]:
@@ -49,8 +50,16 @@ def meta_base() -> Node:
         _clone("implementation", "list"),
         _clone("type", "string"),
         restrictions,
-        _clone("visibility", "string", "basic"),
+        _restricted(_clone("visibility", "string", "basic"), VISIBILITIES),
     ])
 
 
-VISIBILITIES = ("required", "basic", "expert", "hidden")
+def _restricted(node: Node, allowed: tuple[str, ...]) -> Node:
+    """`node` with a meta edit restricting its values to `allowed`."""
+    enum = Node(tag=MEMBER, id="enum", has_value=True, text=", ".join(allowed),
+                where=BUILTIN_WHERE, top="meta")
+    restrictions = Node(tag=MEMBER, id="restrictions", entries=[enum], where=BUILTIN_WHERE,
+                        top="meta")
+    node.meta = Node(tag=MEMBER, id="meta", entries=[restrictions], where=BUILTIN_WHERE,
+                     top="meta", parent=node)
+    return node
