@@ -198,9 +198,7 @@ class Library:
             except BaseException:
                 ops = self._txn[savepoint:]
                 del self._txn[savepoint:]
-                for _do, undo in reversed(ops):
-                    undo()
-                self._bump()
+                self._revert(ops)
                 raise
             return
         self._txn = []
@@ -208,14 +206,18 @@ class Library:
             yield
         except BaseException:
             ops, self._txn = self._txn, None
-            for _do, undo in reversed(ops):
-                undo()
-            self._bump()
+            self._revert(ops)
             raise
         ops, self._txn = self._txn, None
         if ops:
             self._undo.append(ops)
             self._redo.clear()
+
+    def _revert(self, ops: list[tuple[Callable[[], None], Callable[[], None]]]) -> None:
+        """Undo recorded operations, last first."""
+        for _do, undo in reversed(ops):
+            undo()
+        self._bump()
 
     def _apply(self, do: Callable[[], None], undo: Callable[[], None]) -> None:
         with self.edit():
@@ -238,28 +240,22 @@ class Library:
             for path, value in edits.items():
                 self[path] = value
         except BaseException:
-            for _do, undo in reversed(self._txn):
-                undo()
-            self._txn = outer
-            self._bump()
+            ops, self._txn = self._txn, outer
+            self._revert(ops)
             raise
         ops, self._txn = self._txn, outer
         try:
             yield
         finally:
-            for _do, undo in reversed(ops):
-                undo()
-            self._bump()
+            self._revert(ops)
 
     def undo(self) -> bool:
         """Undo the last edit made in Python; False when there is none."""
         if not self._undo:
             return False
         ops = self._undo.pop()
-        for _do, undo in reversed(ops):
-            undo()
+        self._revert(ops)
         self._redo.append(ops)
-        self._bump()
         return True
 
     def redo(self) -> bool:
