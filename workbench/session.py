@@ -24,7 +24,6 @@ from __future__ import annotations
 import difflib
 import math
 from collections.abc import Callable, Iterable
-from contextlib import contextmanager
 from typing import Any
 
 from .errors import WorkbenchError
@@ -83,7 +82,7 @@ class Session:
             overrides: dict[str, Any] | None = None, reset: bool = True) -> RunResult:
         """Run a skill to its end (or the timeout) and return the result."""
         _check_timeout(timeout)
-        with self._temporary(overrides):
+        with self.library.temporary(overrides or {}):
             self.start(skill, reset=reset)
             assert self.runner is not None
             result = self.runner.run(timeout)
@@ -178,14 +177,6 @@ class Session:
         if self.runner is None:
             raise WorkbenchError("no skill started: call start(skill) or run(skill)")
         return self.runner
-
-    @contextmanager
-    def _temporary(self, overrides: dict[str, Any] | None):  # noqa: ANN202
-        if not overrides:
-            yield
-            return
-        with self.library.temporary(overrides):
-            yield
 
     def __repr__(self) -> str:
         state = self.active or "idle"
