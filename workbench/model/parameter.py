@@ -164,10 +164,7 @@ class Parameter:
                 return None
             kid = Parameter(self._lib, target_kid._parent, target_kid._key, target_kid._chain)
             object.__setattr__(kid, "_via", self)
-            if self._kids is None:
-                object.__setattr__(self, "_kids", {})
-            self._kids[key] = kid
-            return kid
+            return self._remember(key, kid)
         kind = inh.kind_of(self._chain)
         if kind == "nested" and key != NESTED_SLOT:
             content = self._child_or_none(NESTED_SLOT)
@@ -182,24 +179,22 @@ class Parameter:
         chain = self._child_chain(key)
         if chain is None:
             return None
-        kid = Parameter(self._lib, self, key, chain)
-        if self._kids is None:
-            object.__setattr__(self, "_kids", {})
-        self._kids[key] = kid
-        return kid
+        return self._remember(key, Parameter(self._lib, self, key, chain))
 
     def _adopt(self, key: Key, chain: inh.Chain) -> Parameter:
-        """The child view for a chain the caller already computed (a dictionary child)."""
+        """The child view for a chain the caller already computed (the strict check)."""
         kids = self._kids
         if kids is not None:
             kid = kids.get(key)
             if kid is not None and kid._gen == self._lib._gen:
                 return kid
-        else:
-            kids = {}
-            object.__setattr__(self, "_kids", kids)
-        kid = Parameter(self._lib, self, key, chain)
-        kids[key] = kid
+        return self._remember(key, Parameter(self._lib, self, key, chain))
+
+    def _remember(self, key: Key, kid: Parameter) -> Parameter:
+        """Cache a child view until the next edit (`_layers` drops the cache)."""
+        if self._kids is None:
+            object.__setattr__(self, "_kids", {})
+        self._kids[key] = kid
         return kid
 
     def _scope_lookup(self, name: str, skip: Key | None) -> Parameter | None:
