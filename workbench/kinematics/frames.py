@@ -43,13 +43,18 @@ import numpy as np
 import pinocchio as pin
 
 from workbench.errors import WorkbenchError
+from workbench.kinematics.indices import contiguous
 
 _BODY_PREFIX = "body:"
 
 
 @dataclass(slots=True)
-class _Frame:
+class Frame:
     """One named frame: a model body or site, or a temporary frame.
+
+    A handle from `FrameTree.frame`: hold it to skip the name lookup on every
+    cycle (`FrameTree.relative_jacobian_and_pose`). Its fields are the tree's
+    bookkeeping; read poses through the tree, not from them.
 
     `rotation` and `translation` are the pose relative to `anchor`, or the
     world pose when `anchor` is None: for model frames, views into the MuJoCo
@@ -65,8 +70,8 @@ class _Frame:
     fixed: bool  # welded to the world: never moves, zero Jacobian
     rotation: np.ndarray
     translation: np.ndarray
-    parent: _Frame | None = None  # temporary frames: the frame they were added to
-    anchor: _Frame | None = None  # the model frame the pose is relative to
+    parent: Frame | None = None  # temporary frames: the frame they were added to
+    anchor: Frame | None = None  # the model frame the pose is relative to
 
 
 class FrameTree:
@@ -105,18 +110,18 @@ class FrameTree:
             joint_ids.append(jid)
         qpos = np.array([m.jnt_qposadr[j] for j in joint_ids], dtype=int)
         dofs = np.array([m.jnt_dofadr[j] for j in joint_ids], dtype=int)
-        self._qpos_index: slice | np.ndarray = _as_slice(qpos)
-        self._dof_index: slice | np.ndarray = _as_slice(dofs)
+        self._qpos_index: slice | np.ndarray = contiguous(qpos)
+        self._dof_index: slice | np.ndarray = contiguous(dofs)
         self._jac_buffer = np.zeros((6, m.nv))  # mj_jac's [jacp; jacr]
         self._qpos = self.data.qpos  # views into the MuJoCo data, fetched once
         weld = m.body_weldid
         body_rotations = self.data.xmat.reshape(m.nbody, 3, 3)
         site_rotations = self.data.site_xmat.reshape(m.nsite, 3, 3)
-        self._frames: dict[str, _Frame] = {}
+        self._frames: dict[str, Frame] = {}
         for b in range(m.nbody):
             name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b)
             if name:
-                frame = _Frame(name, "body", b, bool(weld[b] == 0), body_rotations[b],
+                frame = Frame(name, "body", b, bool(weld[b] == 0), body_rotations[b],
                                self.data.xpos[b])
                 self._frames[name] = frame
                 self._frames[_BODY_PREFIX + name] = frame
@@ -124,7 +129,7 @@ class FrameTree:
             name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_SITE, i)
             if name:
                 body = int(m.site_bodyid[i])
-                self._frames[name] = _Frame(name, "site", body, bool(weld[body] == 0),
+                self._frames[name] = Frame(name, "site", body, bool(weld[body] == 0),
                                             site_rotations[i], self.data.site_xpos[i])
         self.update()
 
@@ -134,6 +139,20 @@ class FrameTree:
     def n_joints(self) -> int:
         """Number of arm joints (Jacobian columns)."""
         return len(self.joints)
+
+    @property
+    def qpos_index(self) -> slice | np.ndarray:
+        """Where the arm joints' positions are in the model's ``qpos``, in the order of
+        `joints` (a slice when they are consecutive): ``tree.data.qpos[tree.qpos_index]``
+        are the arm joint positions."""
+        return self._qpos_index
+
+    @property
+    def dof_index(self) -> slice | np.ndarray:
+        """Where the arm joints' velocities are among the model's ``nv`` dofs, in the
+        order of `joints`: the columns of a full (6 x nv) Jacobian that `jacobian`
+        keeps."""
+        return self._dof_index
 
     @property
     def q(self) -> np.ndarray:
@@ -197,7 +216,7 @@ class FrameTree:
             anchor = up.anchor
             rotation, translation = _compose(up.rotation, up.translation, rotation,
                                              translation)
-        self._frames[name] = _Frame(name, "temporary", up.body, up.fixed, rotation,
+        self._frames[name] = Frame(name, "temporary", up.body, up.fixed, rotation,
                                     translation, up, anchor)
 
     def copy_frame(self, name: str, source: str, parent: str) -> None:
@@ -224,6 +243,15 @@ class FrameTree:
         """Raise `WorkbenchError` (with close matches) if `name` is not a frame."""
         self._frame(name)
 
+    def frame(self, name: str) -> Frame:
+        """The handle of frame `name`, for `relative_jacobian_and_pose`.
+
+        A handle stays valid while its frame exists (a removed temporary frame's
+        handle must not be used). Raises `WorkbenchError` with close matches for
+        an unknown name.
+        """
+        return self._frame(name)
+
     # -- poses and Jacobians --------------------------------------------------
 
     def pose(self, name: str) -> pin.SE3:
@@ -247,7 +275,7 @@ class FrameTree:
         return self._world(frame)
 
     @staticmethod
-    def _world(frame: _Frame) -> tuple[np.ndarray, np.ndarray]:
+    def _world(frame: Frame) -> tuple[np.ndarray, np.ndarray]:
         anchor = frame.anchor
         if anchor is None:
             return frame.rotation, frame.translation
@@ -259,7 +287,7 @@ class FrameTree:
         frame = self._frame(name)
         return np.array(self._jacobian(frame, self._world(frame)[1]))
 
-    def _jacobian(self, frame: _Frame, origin: np.ndarray) -> np.ndarray:
+    def _jacobian(self, frame: Frame, origin: np.ndarray) -> np.ndarray:
         if frame.fixed:
             return np.zeros((6, len(self.joints)))
         buffer = self._jac_buffer
@@ -275,12 +303,17 @@ class FrameTree:
         velocity, in base axes. This is the twist that the chains'
         ``coordinate_jacobian`` expects.
         """
-        jac, _, _ = self._relative_jacobian(self._frame(base), self._frame(tip))
+        jac, _, _ = self.relative_jacobian_and_pose(self._frame(base), self._frame(tip))
         return jac
 
-    def _relative_jacobian(self, base: _Frame, tip: _Frame
-                           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Relative Jacobian, and ``T_base_tip`` as (rotation, translation)."""
+    def relative_jacobian_and_pose(self, base: Frame, tip: Frame
+                                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """`relative_jacobian` of `tip` in `base`, and ``T_base_tip`` as (rotation
+        3x3, translation (3,)), from handles (`frame`): the per-cycle form for
+        callers that evaluate the same pair every cycle (kinematic loops).
+
+        The arrays are new on every call.
+        """
         rb, pb = self._world(base)
         rt, pt = self._world(tip)
         offset = pt - pb
@@ -298,7 +331,9 @@ class FrameTree:
         jac = np.matmul(rbt, world.reshape(2, 3, n)).reshape(6, n)
         return jac, np.dot(rbt, rt), np.dot(rbt, offset)
 
-    def _frame(self, name: str) -> _Frame:
+    _relative_jacobian = relative_jacobian_and_pose  # old name, until loop.py uses the public one
+
+    def _frame(self, name: str) -> Frame:
         try:
             return self._frames[name]
         except (KeyError, TypeError):
@@ -321,9 +356,3 @@ def _suggest(name: object, known: Sequence[str | None]) -> str:
     shown = ", ".join(candidates[:12]) + (", ..." if len(candidates) > 12 else "")
     return f"; known: {shown}"
 
-
-def _as_slice(index: np.ndarray) -> slice | np.ndarray:
-    """A slice when the indices are consecutive (a view, no copy), else the array."""
-    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
-        return slice(int(index[0]), int(index[0]) + len(index))
-    return index
