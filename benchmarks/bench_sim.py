@@ -1,4 +1,4 @@
-"""Wall time per control cycle of the simulated robot (workbench.robot.MujocoRobot).
+"""Wall time per control cycle of the simulated robot (workbench.robot.mujoco_driver.MujocoRobot).
 
 Prints, per robot and scene at 250 Hz (2 ms physics, 2 substeps) and at other
 rates: µs per cycle of read + command + wait_cycle, against the baseline of
@@ -15,7 +15,7 @@ import time
 import mujoco
 import numpy as np
 
-from workbench.robot import MujocoRobot
+from workbench.robot.mujoco_driver import MujocoRobot
 
 CYCLES = 2500
 

@@ -70,7 +70,7 @@ def test_a_pitch_beyond_90_degrees_is_refused_at_its_line(tmp_path: Path) -> Non
 
 def test_on_the_simulated_robot_a_limit_is_met_by_braking(setup) -> None:  # noqa: ANN001
     from workbench.control.controllers import PositionController
-    from workbench.robot import MujocoRobot
+    from workbench.robot.mujoco_driver import MujocoRobot
 
     lib, tree = setup
     robot = MujocoRobot("panda", "tabletop", rate=250)

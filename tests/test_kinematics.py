@@ -464,9 +464,10 @@ def test_synthetic_wrench_is_expressed_at_the_tool_in_target_axes(rig, rng):
 def _plant_spec(robot: str) -> tuple[mujoco.MjSpec, str]:
     """The simulated plant's spec (the sim layer's, else the bare robot) and its tool body."""
     if importlib.util.find_spec("workbench.sim.scene") is not None:
-        from workbench.sim.scene import plant_spec, robot_info
+        from workbench.robot import robot_description
+        from workbench.sim.scene import plant_spec
 
-        return plant_spec(robot, "tabletop"), robot_info(robot).tool_body
+        return plant_spec(robot, "tabletop"), robot_description(robot).tool_body
     spec = mujoco.MjSpec.from_file(str(ROOT / "robots" / robot / f"{robot}.xml"))
     return spec, f"{robot}_hand"
 

@@ -11,13 +11,9 @@ import numpy as np
 import pytest
 
 from workbench.errors import WorkbenchError
-from workbench.robot import (
-    DelayedInput,
-    MujocoRobot,
-    RobotInterface,
-    RobotState,
-    Screwdriver,
-)
+from workbench.robot import RobotInterface, RobotState
+from workbench.robot.mujoco_driver import MujocoRobot
+from workbench.sim.peripherals import DelayedInput, Screwdriver
 
 ROBOTS = ["panda", "ur5e"]
 G = 9.81
@@ -46,7 +42,7 @@ def _goto(robot: MujocoRobot, target: np.ndarray, seconds: float = 2.0,
     jp, jr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
     for _ in range(round(seconds * robot.rate)):
         mujoco.mj_jacSite(m, d, jp, jr, sid)
-        jac = np.vstack([jp, jr])[:, robot._dadr]
+        jac = np.vstack([jp, jr])[:, robot.world.arm_dofs]
         r = d.site_xmat[sid].reshape(3, 3)
         err = np.concatenate([target - d.site_xpos[sid],
                               0.5 * sum(np.cross(r[:, i], r0[:, i]) for i in range(3))])
@@ -98,13 +94,13 @@ def test_command_is_clipped_and_checked():
     robot = MujocoRobot()
     robot.command(np.full(7, 100.0))
     _run(robot, 0.3)
-    assert np.allclose(robot.data.ctrl[robot._acts], robot.velocity_limit)
+    assert np.allclose(robot.data.ctrl[robot.world.arm_actuators], robot.velocity_limit)
     assert np.allclose(robot.read().qd, robot.velocity_limit, rtol=0.02)
     with pytest.raises(WorkbenchError, match="shape"):
         robot.command(np.zeros(6))
     with pytest.raises(WorkbenchError, match="not finite"):
         robot.command(np.array([np.nan] + [0.0] * 6))
-    assert not robot.data.ctrl[robot._acts].any()     # a bad command leaves zero
+    assert not robot.data.ctrl[robot.world.arm_actuators].any()     # a bad command leaves zero
     with pytest.raises(WorkbenchError, match="not finite"):
         robot.command(np.array([np.inf] + [0.0] * 6))
     with pytest.raises(WorkbenchError, match="wrench_bias"):

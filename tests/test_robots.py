@@ -3,12 +3,14 @@ gripper and the joint velocity interface."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import mujoco
 import numpy as np
 import pytest
 
-from workbench.sim import robot_info
-from workbench.sim.scene import _finger_joints
+from workbench.robot import robot_description
+from workbench.sim.scene import finger_joints
 
 ROBOTS = ["panda", "ur5e"]
 
@@ -55,18 +57,18 @@ DH = {"panda": panda_dh, "ur5e": ur5e_dh}
 
 
 def _load(robot: str) -> tuple[mujoco.MjModel, mujoco.MjData]:
-    model = mujoco.MjModel.from_xml_path(str(robot_info(robot).model_path))
+    model = mujoco.MjModel.from_xml_path(str(robot_description(robot).model_path))
     return model, mujoco.MjData(model)
 
 
 def _qadr(model: mujoco.MjModel, robot: str) -> list[int]:
-    return [model.joint(j).qposadr[0] for j in robot_info(robot).joints]
+    return [model.joint(j).qposadr[0] for j in robot_description(robot).joints]
 
 
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_forward_kinematics_matches_published_dh(robot):
     model, data = _load(robot)
-    info = robot_info(robot)
+    info = robot_description(robot)
     lo, hi = model.jnt_range[[model.joint(j).id for j in info.joints]].T
     rng = np.random.default_rng(7)
     flange = model.body(info.ee_link).id
@@ -82,7 +84,7 @@ def test_forward_kinematics_matches_published_dh(robot):
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_body_names_and_structure(robot):
     model, _ = _load(robot)
-    info = robot_info(robot)
+    info = robot_description(robot)
     links = ([f"panda_link{i}" for i in range(8)] if robot == "panda"
              else ["ur5e_base"] + [f"ur5e_link{i}" for i in range(1, 7)])
     for name in links + [info.ee_link, f"{robot}_ft_sensor", info.tool_body,
@@ -96,7 +98,7 @@ def test_body_names_and_structure(robot):
     assert [model.actuator(i).name for i in range(model.nu)] == (
         [f"act_joint{i + 1}" for i in range(len(info.joints))] + ["gripper"])
     assert model.nq == len(info.joints) + 2
-    assert len(_finger_joints(model, info)) == 2
+    assert len(finger_joints(model, info)) == 2
 
 
 @pytest.mark.parametrize("robot", ROBOTS)
@@ -113,8 +115,8 @@ def test_visual_geoms_do_not_collide(robot):
 def test_limits_match_descriptor(robot):
     from lxml import etree
     model, _ = _load(robot)
-    info = robot_info(robot)
-    root = etree.parse(str(info.model_path.parent / "robot.xml")).getroot()
+    info = robot_description(robot)
+    root = etree.parse(str(Path(info.model_path).parent / "robot.xml")).getroot()
 
     def member(name):
         text = root.find(f"clone/member[@id='{name}']").text
@@ -136,7 +138,7 @@ def test_limits_match_descriptor(robot):
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_home_holds_under_gravity(robot):
     model, data = _load(robot)
-    info = robot_info(robot)
+    info = robot_description(robot)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)
     assert np.allclose(data.qpos[_qadr(model, robot)], info.home)
@@ -163,7 +165,7 @@ def test_velocity_interface_tracks_command(robot):
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_ft_sensor_reads_tool_weight_up(robot):
     model, data = _load(robot)
-    info = robot_info(robot)
+    info = robot_description(robot)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)
     site = model.site("ft_site").id
@@ -178,7 +180,7 @@ def test_ft_sensor_reads_tool_weight_up(robot):
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_gripper_opens_and_closes_both_fingers(robot):
     model, data = _load(robot)
-    info = robot_info(robot)
+    info = robot_description(robot)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     left = model.joint(f"{robot}_finger_left").qposadr[0]
     right = model.joint(f"{robot}_finger_right").qposadr[0]
@@ -193,7 +195,7 @@ def test_gripper_opens_and_closes_both_fingers(robot):
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_pinocchio_reads_the_mjcf(robot):
     pin = pytest.importorskip("pinocchio")
-    info = robot_info(robot)
+    info = robot_description(robot)
     pmodel = pin.buildModelFromMJCF(str(info.model_path))
     pdata = pmodel.createData()
     model, data = _load(robot)

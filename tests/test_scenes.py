@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from workbench.errors import WorkbenchError
+from workbench.robot import robot_description
 from workbench.sim import (
     bodies,
     build_kinematic_model,
@@ -15,7 +16,6 @@ from workbench.sim import (
     list_robots,
     list_scenes,
     reset_to_home,
-    robot_info,
     scene_path,
     taught_frames,
     tool_frames,
@@ -60,7 +60,7 @@ def test_plant_settles_with_the_arm_held_and_the_part_in_the_gripper(plants, rob
     model = plants[robot, scene]
     data = mujoco.MjData(model)
     reset_to_home(model, data)
-    info = robot_info(robot)
+    info = robot_description(robot)
     for frame in taught_frames(scene):
         assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, frame) >= 0
     for body in bodies(scene):
@@ -168,7 +168,7 @@ def test_perturbed_body_moves_while_its_taught_frame_stays(body, frame):
 @pytest.mark.parametrize("scene", SCENES)
 @pytest.mark.parametrize("robot", ROBOTS)
 def test_kinematic_model_is_the_robot_and_the_frames(plants, robot, scene):
-    info = robot_info(robot)
+    info = robot_description(robot)
     kin = build_kinematic_model(robot, scene)
     assert kin.nq == len(info.joints) + 2
     assert mujoco.mjtJoint.mjJNT_FREE not in kin.jnt_type

@@ -49,13 +49,17 @@ def robot_descriptor(name: str) -> Path:
     return path
 
 
-__all__ = ["load", "Library", "Parameter", "Session", "WorkbenchError", "robot_descriptor"]
+__all__ = ["load", "Library", "MujocoRobot", "Parameter", "Session", "WorkbenchError",
+           "robot_descriptor"]
 
 
 def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJoCo
     if name == "Session":
         from .session import Session
         return Session
+    if name == "MujocoRobot":
+        from .robot.mujoco_driver import MujocoRobot
+        return MujocoRobot
     if name in ("instantiate", "checks", "session", "kinematics", "control", "coordination",
                 "robot", "sim", "execution", "components"):
         import importlib

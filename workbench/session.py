@@ -53,7 +53,8 @@ class Session:
                  perturb: dict[str, tuple[float, float, float]] | None = None,
                  realtime: bool = False, robot: str | None = None,
                  method: str = "hierarchical", **robot_options: Any) -> None:
-        from .robot import MujocoRobot
+        from .robot.description import RobotDescription
+        from .robot.mujoco_driver import MujocoRobot
         from .sim.scene import build_kinematic_model
 
         if "robot" not in library:
@@ -66,10 +67,10 @@ class Session:
             raise WorkbenchError(f"the library's robot is '{name}': the robot comes with the "
                                  f"library, load it with wb.load(..., robot='{robot}')")
         self.scene = scene
-        self.robot = MujocoRobot(name, scene, rate=rate, perturb=perturb, realtime=realtime,
-                                 **robot_options)
-        self.tree = FrameTree(build_kinematic_model(name, scene),
-                              self.robot_param["joints"].value)
+        description = RobotDescription.from_parameter(self.robot_param)
+        self.robot = MujocoRobot(description, scene, rate=rate, perturb=perturb,
+                                 realtime=realtime, **robot_options)
+        self.tree = FrameTree(build_kinematic_model(description, scene), description.joints)
         self.method = method
         self.runner: Runner | None = None
         self.breakpoints: set[str] = set()

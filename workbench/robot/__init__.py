@@ -1,8 +1,13 @@
-"""The robot interface (DESIGN §8) and its MuJoCo implementation."""
+"""The robot as the controller sees it (DESIGN §8): `RobotInterface` and what a
+robot is (`RobotDescription`).
 
+Drivers live in their own modules and are imported from there, so that this
+package stays light (the simulation imports `workbench.robot.description`):
+the MuJoCo one is `workbench.robot.mujoco_driver.MujocoRobot` (also
+``wb.MujocoRobot``).
+"""
+
+from workbench.robot.description import RobotDescription, robot_description
 from workbench.robot.interface import RobotInterface, RobotState
-from workbench.robot.mujoco_robot import MujocoRobot, Peripheral
-from workbench.robot.peripherals import DelayedInput, Screwdriver, default_peripherals
 
-__all__ = ["DelayedInput", "MujocoRobot", "Peripheral", "RobotInterface", "RobotState",
-           "Screwdriver", "default_peripherals"]
+__all__ = ["RobotDescription", "RobotInterface", "RobotState", "robot_description"]

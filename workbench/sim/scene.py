@@ -12,12 +12,12 @@ Conventions the robot and scene files follow (robots/README-level facts,
 written here because this module relies on them):
 
 - A robot lives in ``robots/<name>/`` with a DSL descriptor ``robot.xml``
-  (the global ``robot`` parameter; its members ``model``, ``base_link``,
-  ``ee_link``, ``joints``, ``home``, ``gripper.actuator|open|closed`` are read
-  here) and the MJCF it names. The MJCF's custom text ``tool_body`` names the
-  tool body (``<robot>_hand``): the gripper's palm, child of the F/T sensor
-  body. Tool frame convention: z along the approach direction, fingers open
-  along ±y, fingertip pads at z = 0.07 .. 0.10 — the same on every robot, so
+  and the MJCF it names, read once into a `RobotDescription`
+  (`workbench.robot.description`; every function here takes one or a robot
+  name). The MJCF's custom text ``tool_body`` names the tool body
+  (``<robot>_hand``): the gripper's palm, child of the F/T sensor body.
+  Tool frame convention: z along the approach direction, fingers open along
+  ±y, fingertip pads at z = 0.07 .. 0.10 — the same on every robot, so
   scenes are robot-agnostic. Joints of the MJCF that are not in ``joints``
   are the gripper's fingers.
 - A scene is ``robots/scenes/<name>.xml``, a standalone MJCF (it compiles and
@@ -51,39 +51,31 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
-from lxml import etree
 
 from workbench.errors import WorkbenchError
+from workbench.robot.description import (
+    ROBOTS_DIR,
+    RobotDescription,
+    list_robots,
+    robot_description,
+    robot_dir,
+)
 
-ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
 SCENES_DIR = ROBOTS_DIR / "scenes"
 TOOL_MOUNT = "tool_mount"
 HOME_KEY = "home"
 
-_PARSER = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False)
+Robot = str | RobotDescription   # a robot's name in robots/, or its description
 
-
-@dataclass(frozen=True)
-class RobotInfo:
-    """What the composer needs from a robot's descriptor and MJCF."""
-
-    name: str
-    model_path: Path
-    base_link: str
-    ee_link: str
-    joints: tuple[str, ...]
-    home: tuple[float, ...]
-    tool_body: str
-    gripper_actuator: str
-    gripper_open: float
-    gripper_closed: float
+__all__ = ["HOME_KEY", "Robot", "bodies", "build_kinematic_model", "build_plant",
+           "finger_joints", "list_robots", "list_scenes", "plant_spec", "reset_to_home",
+           "robot_dir", "scene_path", "taught_frames", "tool_frames"]
 
 
 # ---------------------------------------------------------------- catalogue
 
-def list_robots() -> list[str]:
-    """Names of the robots in ``robots/`` (folders with a ``robot.xml``)."""
-    return sorted(p.parent.name for p in ROBOTS_DIR.glob("*/robot.xml"))
+def _description(robot: Robot) -> RobotDescription:
+    return robot if isinstance(robot, RobotDescription) else robot_description(robot)
 
 
 def list_scenes() -> list[str]:
@@ -95,71 +87,11 @@ def _unknown(kind: str, name: str, available: list[str]) -> WorkbenchError:
     return WorkbenchError(f"unknown {kind} '{name}'; available: {', '.join(available)}")
 
 
-def robot_dir(name: str) -> Path:
-    """The folder of robot `name` (holds ``robot.xml`` and its MJCF)."""
-    if name not in list_robots():
-        raise _unknown("robot", name, list_robots())
-    return ROBOTS_DIR / name
-
-
 def scene_path(name: str) -> Path:
     """The MJCF file of scene `name`."""
     if name not in list_scenes():
         raise _unknown("scene", name, list_scenes())
     return SCENES_DIR / f"{name}.xml"
-
-
-def _members(path: Path) -> dict[str, str]:
-    """Dotted member ids of the descriptor's ``robot`` clone → their text."""
-    try:
-        root = etree.parse(str(path), _PARSER).getroot()
-    except etree.XMLSyntaxError as err:
-        raise WorkbenchError(f"malformed robot descriptor: {err}", where=str(path)) from None
-    robot = root.find("clone[@id='robot']")
-    if robot is None:
-        raise WorkbenchError("robot descriptor defines no 'robot'", where=str(path))
-    out: dict[str, str] = {}
-
-    def walk(el: etree._Element, prefix: str) -> None:
-        for child in el.findall("member"):
-            key = prefix + child.get("id", "")
-            if len(child.findall("member")):
-                walk(child, key + ".")
-            else:
-                out[key] = (child.text or "").strip()
-
-    walk(robot, "")
-    return out
-
-
-def _csv(text: str) -> list[str]:
-    return [t.strip() for t in text.split(",") if t.strip()]
-
-
-@cache
-def robot_info(name: str) -> RobotInfo:
-    """Read robot `name`'s descriptor (and its MJCF's ``tool_body`` text)."""
-    folder = robot_dir(name)
-    path = folder / "robot.xml"
-    mem = _members(path)
-    try:
-        model_path = folder / mem["model"]
-        spec = mujoco.MjSpec.from_file(str(model_path))
-        texts = {t.name: t.data for t in spec.texts}
-        return RobotInfo(
-            name=name,
-            model_path=model_path,
-            base_link=mem["base_link"],
-            ee_link=mem["ee_link"],
-            joints=tuple(_csv(mem["joints"])),
-            home=tuple(float(v) for v in _csv(mem["home"])),
-            tool_body=texts.get("tool_body", f"{name}_hand"),
-            gripper_actuator=mem["gripper.actuator"],
-            gripper_open=float(mem["gripper.open"]),
-            gripper_closed=float(mem["gripper.closed"]),
-        )
-    except KeyError as err:
-        raise WorkbenchError(f"robot descriptor lacks member {err}", where=str(path)) from None
 
 
 @dataclass(frozen=True)
@@ -268,16 +200,16 @@ def _compile(spec: mujoco.MjSpec) -> mujoco.MjModel:
         return spec.compile()
 
 
-def _robot_spec(info: RobotInfo) -> mujoco.MjSpec:
-    spec = mujoco.MjSpec.from_file(str(info.model_path))
+def _robot_spec(info: RobotDescription) -> mujoco.MjSpec:
+    spec = mujoco.MjSpec.from_file(info.model_path)
     for name in (info.base_link, info.ee_link, info.tool_body):
         if spec.body(name) is None:
             raise WorkbenchError(f"robot '{info.name}' has no body '{name}'",
-                                 where=str(info.model_path))
+                                 where=info.model_path)
     return spec
 
 
-def _finger_joints(model: mujoco.MjModel, info: RobotInfo) -> list[int]:
+def finger_joints(model: mujoco.MjModel, info: RobotDescription) -> list[int]:
     """Joint ids of the fingers: robot joints below the tool body."""
     tool = model.body(info.tool_body).id
     out = []
@@ -290,14 +222,14 @@ def _finger_joints(model: mujoco.MjModel, info: RobotInfo) -> list[int]:
     return out
 
 
-def _set_home(model: mujoco.MjModel, data: mujoco.MjData, info: RobotInfo,
+def _set_home(model: mujoco.MjModel, data: mujoco.MjData, info: RobotDescription,
               finger: float) -> None:
     """Robot at home (fingers at `finger`), everything else at qpos0; servo targets
     (integrator activations) at the joint positions, ctrl zero."""
     data.qpos[:] = model.qpos0
     for name, q in zip(info.joints, info.home, strict=True):
         data.qpos[model.joint(name).qposadr[0]] = q
-    for j in _finger_joints(model, info):
+    for j in finger_joints(model, info):
         data.qpos[model.jnt_qposadr[j]] = finger
     data.qvel[:] = 0
     data.ctrl[:] = 0
@@ -309,7 +241,7 @@ def _set_home(model: mujoco.MjModel, data: mujoco.MjData, info: RobotInfo,
     mujoco.mj_kinematics(model, data)
 
 
-def _add_home_key(spec: mujoco.MjSpec, info: RobotInfo, finger: float,
+def _add_home_key(spec: mujoco.MjSpec, info: RobotDescription, finger: float,
                   gripper_ctrl: float) -> mujoco.MjModel:
     for key in list(spec.keys):
         spec.delete(key)
@@ -322,12 +254,12 @@ def _add_home_key(spec: mujoco.MjSpec, info: RobotInfo, finger: float,
     return _compile(spec)
 
 
-def _check_robot_scene(robot: str, scene: str) -> tuple[RobotInfo, _SceneInfo]:
-    info = robot_info(robot)
+def _check_robot_scene(robot: Robot, scene: str) -> tuple[RobotDescription, _SceneInfo]:
+    info = _description(robot)
     return info, _scene_info(scene)
 
 
-def plant_spec(robot: str, scene: str,
+def plant_spec(robot: Robot, scene: str,
                perturb: dict[str, tuple[float, float, float]] | None = None) -> mujoco.MjSpec:
     """The plant as an `MjSpec` (see `build_plant`), for callers that add to it."""
     info, sinfo = _check_robot_scene(robot, scene)
@@ -389,7 +321,7 @@ def plant_spec(robot: str, scene: str,
     return spec
 
 
-def build_plant(robot: str, scene: str,
+def build_plant(robot: Robot, scene: str,
                 perturb: dict[str, tuple[float, float, float]] | None = None) -> mujoco.MjModel:
     """The simulated plant: `robot` in `scene` with its workpieces and taught frames.
 
@@ -401,7 +333,7 @@ def build_plant(robot: str, scene: str,
     return _compile(plant_spec(robot, scene, perturb))
 
 
-def build_kinematic_model(robot: str, scene: str) -> mujoco.MjModel:
+def build_kinematic_model(robot: Robot, scene: str) -> mujoco.MjModel:
     """The controller's kinematic copy: `robot` plus every taught-frame site of
     `scene` (world ones fixed, tool ones on the tool body); no workpieces, no free
     joints. ``nq`` = arm joints + fingers."""

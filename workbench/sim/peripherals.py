@@ -2,24 +2,53 @@
 
 A peripheral stands for hardware around the robot (a screwdriver's
 controller, a conveyor, a PLC): it watches the robot's outputs and the plant
-and raises inputs, as the real device would. Protocol
-(`workbench.robot.mujoco_robot.Peripheral`): ``update(robot, time)`` at the end
-of every control cycle, optional ``reset(robot)`` on attach and on reset.
-Peripherals may read the plant (``robot.truth_pose``): they are part of the
-simulated world, not of the controller.
+and raises inputs, as the real device would. It is part of the simulated
+world (`workbench.sim.world.World`), not of the controller, so it may read
+the plant's ground truth (``world.truth_pose``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
-if TYPE_CHECKING:
-    from workbench.robot.mujoco_robot import MujocoRobot
-
 _EPS = 1e-9
+Pose = tuple[np.ndarray, np.ndarray]    # position (3,), quaternion w x y z (4,)
+
+
+class Wiring(Protocol):
+    """What a peripheral sees of the world: the robot's digital IO, from the
+    device's side, and the plant's poses (`workbench.sim.world.World` is one)."""
+
+    def outputs(self) -> dict[str, bool]:
+        """The robot's digital outputs as last set."""
+
+    def output_since(self, name: str) -> float | None:
+        """The time output `name` took its current value (None if never set)."""
+
+    def read_input(self, name: str) -> bool:
+        """The robot's digital input `name` (False if undeclared)."""
+
+    def set_input(self, name: str, value: bool) -> None:
+        """Drive the robot's digital input `name`."""
+
+    def truth_pose(self, name: str) -> Pose:
+        """World pose of a site or body of the plant."""
+
+
+class Peripheral(Protocol):
+    """A scripted device wired to the simulated robot's digital IO.
+
+    `update` is called at the end of every control cycle (after physics) with
+    the simulation time; it may read ``world.outputs()``, ``world.output_since``
+    and the plant (``world.truth_pose``) and set inputs with ``world.set_input``.
+    An optional ``reset(world)`` is called when the peripheral is attached and
+    on every reset of the world: declare inputs (False) and clear state there.
+    """
+
+    def update(self, world: Wiring, time: float) -> None: ...
 
 
 def _rot(quat: np.ndarray) -> np.ndarray:
@@ -67,19 +96,18 @@ class Screwdriver:
     def _clear(self) -> None:
         self._target: str | None = None
         self._since = 0.0
-        self._last: float | None = None
 
-    def reset(self, robot: MujocoRobot) -> None:
-        robot.set_input(self.input, False)
+    def reset(self, world: Wiring) -> None:
+        world.set_input(self.input, False)
         self.tightened = []
         self._clear()
 
-    def at_target(self, robot: MujocoRobot) -> str | None:
+    def at_target(self, world: Wiring) -> str | None:
         """The target the tool tip is within tolerance of, or None."""
-        pos, quat = robot.truth_pose(self.tool)
+        pos, quat = world.truth_pose(self.tool)
         axis = _rot(quat)[:, 2]
         for name in self.targets:
-            tpos, tquat = robot.truth_pose(name)
+            tpos, tquat = world.truth_pose(name)
             r = _rot(tquat)
             d = r.T @ (pos - tpos)
             if np.hypot(d[0], d[1]) > self.lateral_tol + _EPS or abs(d[2]) > self.axial_tol + _EPS:
@@ -91,17 +119,17 @@ class Screwdriver:
             return name
         return None
 
-    def update(self, robot: MujocoRobot, time: float) -> None:
-        on = robot.outputs().get(self.output, False)
-        inputs_up = robot.read_input(self.input)
+    def update(self, world: Wiring, time: float) -> None:
+        on = world.outputs().get(self.output, False)
+        inputs_up = world.read_input(self.input)
         if not on:
             if inputs_up:
-                robot.set_input(self.input, False)
+                world.set_input(self.input, False)
             self._clear()
             return
         if inputs_up:
             return
-        target = self.at_target(robot)
+        target = self.at_target(world)
         if target is None:
             self._clear()
             return
@@ -109,7 +137,7 @@ class Screwdriver:
             self._target, self._since = target, time
             return
         if time - self._since >= self.tighten_time - _EPS:
-            robot.set_input(self.input, True)
+            world.set_input(self.input, True)
             if target not in self.tightened:
                 self.tightened.append(target)
 
@@ -124,20 +152,20 @@ class DelayedInput:
         self.output, self.input = output, input
         self.delay, self.fall_delay = float(delay), float(fall_delay)
 
-    def reset(self, robot: MujocoRobot) -> None:
-        robot.set_input(self.input, False)
+    def reset(self, world: Wiring) -> None:
+        world.set_input(self.input, False)
 
-    def update(self, robot: MujocoRobot, time: float) -> None:
-        on = robot.outputs().get(self.output, False)
-        since = robot.output_since(self.output)
+    def update(self, world: Wiring, time: float) -> None:
+        on = world.outputs().get(self.output, False)
+        since = world.output_since(self.output)
         if since is None:
             return
         wait = self.delay if on else self.fall_delay
-        if time - since >= wait - _EPS and robot.read_input(self.input) != on:
-            robot.set_input(self.input, on)
+        if time - since >= wait - _EPS and world.read_input(self.input) != on:
+            world.set_input(self.input, on)
 
 
-def default_peripherals(scene: str) -> list:
+def default_peripherals(scene: str) -> list[Peripheral]:
     """The devices a scene comes with: the screwdriving scene's `Screwdriver`."""
     if scene == "screwdriving":
         return [Screwdriver()]
