@@ -4,7 +4,7 @@ joint positions and velocities, the wrist wrench, digital IO and the gripper.
 `RobotState` holds only what a real robot driver gives; the controller never
 reads a plant's internals. Ground truth for reports (poses of taught frames
 and workpieces, peak wrenches) is offered by the simulated robot separately
-(`workbench.robot.MujocoRobot.truth_frames` and friends), never through here.
+(`workbench.sim.world.World.truth_frames` and friends), never through here.
 """
 
 from __future__ import annotations
