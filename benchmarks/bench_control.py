@@ -32,8 +32,8 @@ import numpy as np
 import workbench as wb
 from workbench.control import Stack, Task, WeightedSolver
 from workbench.kinematics import FrameTree
-from workbench.kinematics.from_parameters import loop_from_parameters
 from workbench.sim.scene import build_kinematic_model
+from workbench.spec import loop_from_parameters, task_from_parameters
 
 CYCLES = 10_000
 DT = 0.004
@@ -97,7 +97,7 @@ def setup() -> tuple[Stack, list[list[Task]], np.ndarray]:
             skill = lib[skill_id]
             loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
             param = skill[task_path[0]][task_path[1]]
-            levels.append([Task.from_parameter(param, skill=skill, loop=loop)])
+            levels.append([task_from_parameters(param, skill=skill, loop=loop)])
         # as the execution loop runs it: the priority report kept lazily, per cycle
         return Stack.from_robot(lib["robot"], tree, report="lazy"), levels, home
 

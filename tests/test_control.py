@@ -16,8 +16,8 @@ from workbench.control import (
 )
 from workbench.instantiate import instantiate
 from workbench.kinematics import FrameTree
-from workbench.kinematics.from_parameters import loop_from_parameters
 from workbench.sim.scene import build_kinematic_model
+from workbench.spec import loop_from_parameters, task_from_parameters
 
 SKILLS = """<library>
   <clone id="press" prototype="cartesian">
@@ -101,7 +101,7 @@ def tracking(library, tree, name, **edits):
     skill = library["cartesian_tracking"].clone(name, tool="grip_point",
                                                 target="component_1", **edits)
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
-    return Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop), loop
+    return task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop), loop
 
 
 def test_listing_3s_task_gets_a_position_controller_per_group(library, tree):
@@ -155,7 +155,7 @@ def test_position_controller_is_proportional_and_bounded():
 def test_velocity_feedforward_task_commands_its_velocity(library, tree):
     skill = library["feed_and_press"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
-    task = Task.from_parameter(skill["tasks"]["slide_task"], skill=skill, loop=loop)
+    task = task_from_parameters(skill["tasks"]["slide_task"], skill=skill, loop=loop)
     task.update(loop.evaluate(), 0.004)
     assert task.velocity.tolist() == [0.02, -0.01]
     one = VelocityFeedforwardController(0.03)
@@ -168,7 +168,7 @@ def test_velocity_feedforward_task_commands_its_velocity(library, tree):
 def test_force_task_pairs_z_with_fz_at_the_feature_frame(library, tree):
     skill = library["press"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
-    task = Task.from_parameter(skill["tasks"]["force_task"], skill=skill, loop=loop)
+    task = task_from_parameters(skill["tasks"]["force_task"], skill=skill, loop=loop)
     assert task.needs_wrench
     task.update(loop.evaluate(), 0.004, np.array([1.0, 2.0, -4.0, 0.0, 0.0, 0.0]))
     assert task.errors == {"z": pytest.approx(-6.0)}  # desired -10 N, measured -4 N
@@ -249,7 +249,7 @@ def test_an_unknown_coordinate_is_named_with_its_line(tmp_path, tree):
     skill = lib["bad_axes"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     with pytest.raises(wb.WorkbenchError) as err:
-        Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
+        task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
     assert "bad.xml:5:" in str(err.value) and "unknown coordinate 'q'" in str(err.value)
 
 
@@ -263,7 +263,7 @@ def test_a_desired_list_of_the_wrong_length_is_named_with_its_line(tmp_path, tre
     skill = lib["bad_offsets"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     with pytest.raises(wb.WorkbenchError) as err:
-        Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
+        task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
     assert "bad.xml:6:" in str(err.value) and "has 2 values" in str(err.value)
 
 
@@ -271,7 +271,7 @@ def test_a_coordinate_without_controller_is_an_error_at_the_task(library, tree, 
     skill = library["half_assigned"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     with pytest.raises(wb.WorkbenchError) as err:
-        Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
+        task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
     assert "coordinate 'yaw' has no controller" in str(err.value)
     assert "skills.xml:46:" in str(err.value)  # the task's (most derived) line
 
@@ -289,7 +289,7 @@ def test_an_assignment_naming_a_foreign_coordinate_is_an_error(tmp_path, tree):
     skill = lib["bad_assignment"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     with pytest.raises(wb.WorkbenchError) as err:
-        Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
+        task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
     assert "bad.xml:7:" in str(err.value) and "unknown coordinate 'q'" in str(err.value)
 
 
@@ -311,7 +311,7 @@ def test_force_control_of_an_angle_without_wrench_pair_is_refused(tmp_path, tree
     skill = lib["bad_force"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     with pytest.raises(wb.WorkbenchError) as err:
-        Task.from_parameter(skill["tasks"]["t"], skill=skill, loop=loop)
+        task_from_parameters(skill["tasks"]["t"], skill=skill, loop=loop)
     assert "bad.xml:10:" in str(err.value) and "'theta' pairs with no wrench" in str(err.value)
 
 
@@ -337,5 +337,5 @@ def test_a_velocity_list_of_the_wrong_length_is_refused(tmp_path, tree):
     skill = lib["bad_velocity"]
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
     with pytest.raises(wb.WorkbenchError) as err:
-        Task.from_parameter(skill["tasks"]["t"], skill=skill, loop=loop)
+        task_from_parameters(skill["tasks"]["t"], skill=skill, loop=loop)
     assert "bad.xml:" in str(err.value) and "'velocity' has 2 values" in str(err.value)

@@ -10,8 +10,8 @@ import workbench as wb
 from workbench.control import ForceController, JointTask, PositionController, Stack, Task
 from workbench.control.solver import PrioritySolver
 from workbench.kinematics import FrameTree
-from workbench.kinematics.from_parameters import loop_from_parameters
 from workbench.sim.scene import build_kinematic_model
+from workbench.spec import loop_from_parameters, task_from_parameters
 
 DT = 0.004
 
@@ -43,7 +43,7 @@ def tracking(library, tree, name, **edits):
     skill = library["cartesian_tracking"].clone(name, tool="grip_point",
                                                 target="component_1", **edits)
     loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
-    return Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
+    return task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
 
 
 @pytest.mark.parametrize("method", ["hierarchical", "sequential"])

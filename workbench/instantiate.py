@@ -2,17 +2,27 @@
 
 A parameter's ``meta.implementation`` lists how it can be instantiated; the
 workbench uses the ``python`` entry: the class ``class`` in module ``module``.
+One rule for every builder (skills, chains, tasks' controllers, monitors,
+scripts): a derived prototype's ``<member id="implementation">`` appends to
+the list it inherits, so the **last** ``python`` entry -- the most derived
+one -- is used (`python_implementation`).
+
 Only classes in allowed packages may be named — the project's component
 library (``workbench``; the paper's ``component_library.*`` is its alias for
 ``workbench.components.*``) and packages a user allows explicitly with
 `allow_package`. Anything else (``os``, ``subprocess``, a user module not
 allowed) is refused with a `WorkbenchError` at the implementation's
 file:line, before anything is imported.
+
+A skill's spec (`workbench.spec`) records each class as an `Implementation`
+(module and class names, checked here): a worker process that receives the
+spec imports the class from it.
 """
 
 from __future__ import annotations
 
 import importlib
+from dataclasses import dataclass
 from typing import Any
 
 from .errors import WorkbenchError
@@ -68,8 +78,31 @@ def python_implementation(param: Parameter) -> tuple[str, str, str | None] | Non
     return None
 
 
+@dataclass(frozen=True)
+class Implementation:
+    """A checked Python implementation: the module to import and the class in it."""
+
+    module: str
+    """The module imported (aliases applied)."""
+    name: str
+    where: str | None = None
+
+    def load(self) -> type:
+        """The class (the module is imported if it is not yet)."""
+        return getattr(importlib.import_module(self.module), self.name)
+
+
 def implementation_class(param: Parameter) -> type | None:
     """The class a parameter names, imported only if its package is allowed."""
+    found = implementation(param)
+    return None if found is None else found.load()
+
+
+def implementation(param: Parameter) -> Implementation | None:
+    """The parameter's Python implementation, checked: allowed, importable, a class.
+
+    None when the parameter has no ``python`` entry.
+    """
     found = python_implementation(param)
     if found is None:
         return None
@@ -89,7 +122,7 @@ def implementation_class(param: Parameter) -> type | None:
     if not isinstance(klass, type):
         raise WorkbenchError(f"module '{module}' has no class '{cls}' (for {param.path})",
                              where)
-    return klass
+    return Implementation(real, cls, where)
 
 
 def natives(param: Parameter) -> dict[str, Any]:

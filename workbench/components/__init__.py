@@ -4,6 +4,6 @@ The paper's ``component_library.*`` modules (Listing 1) are aliases of
 ``workbench.components.*`` (see `workbench.instantiate`).
 """
 
-from .base import Component, Monitor, Script
+from .base import Component, Monitor, Script, problem
 
-__all__ = ["Component", "Monitor", "Script"]
+__all__ = ["Component", "Monitor", "Script", "problem"]

@@ -1,20 +1,33 @@
 """Base classes of monitors and scripts: the whole interface, documented where declared.
 
-Components are built by `workbench.instantiate` from their parameter's data,
-given as native keyword arguments; `instantiate` then sets ``param`` (the live
-parameter) so a component can name its file:line in errors. Everything a
-component needs at run time reaches it through the `Cycle` (see
-`workbench.coordination.cycle`).
+A component is described by its parameter and built from a skill's spec
+(`workbench.coordination.skill.ComponentSpec`): its class and the keyword
+arguments of its constructor, checked when the spec was built. Everything it
+needs at run time reaches it through the skill it serves (``self.skill``)
+and the `Cycle` (`workbench.coordination.cycle`).
 
-Lifecycle, per skill that holds the component:
+When the skill's spec is built (before any run, class methods):
 
-- ``bind(skill)`` — once, when the skill is built (before any run): check the
-  arguments against the skill (coordinates exist, lengths match) and raise a
-  `WorkbenchError` at ``self.param.where`` — never fail later in the loop;
+- ``specify(param, skill)`` — read the component's parameter, check it and
+  its fit to the skill (``skill`` is a `SkillScope`: the skill's parameter,
+  coordinates, tasks and the frame names known there), and return the
+  constructor's keyword arguments (natives). Raise ``ValueError`` (reported
+  as ``path: Class: message`` at the component's file:line) or a
+  `WorkbenchError` (`problem`) — never fail later in the loop. The default
+  passes the parameter's data as it is;
+- ``frames_made(arguments)`` (scripts) — the temporary frames it will make
+  when its skill starts, so that the skill's loops, and its sub-skills, may
+  use them.
+
+Per run, for the skill that holds it:
+
+- the constructor, with the checked arguments; then ``bind(skill)`` — the
+  skill it serves, kept as ``self.skill``;
 - ``start(cycle)`` — when the skill starts (scripts start, monitors reset);
 - ``check(cycle)`` (monitors) — once per control cycle, after the robot state
-  is read and the tasks are evaluated, before the command is sent; return the
-  event name, or None;
+  is read and the skill's tasks are evaluated, before the command is sent;
+  return the event name, or None;
+- ``step(cycle)`` (scripts) — each cycle while the skill runs;
 - ``stop(cycle)`` — when the skill stops, for whatever reason.
 """
 
@@ -22,21 +35,38 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from ..coordination.events import SUCCEEDED
 from ..errors import WorkbenchError
+from ..instantiate import natives
 
 if TYPE_CHECKING:
     from ..coordination.cycle import Cycle
-    from ..coordination.skill import Skill
+    from ..coordination.skill import Skill, SkillScope
     from ..model import Parameter
+
+
+def problem(param: Parameter, message: str) -> WorkbenchError:
+    """A WorkbenchError at a component's element: ``path: message`` at its file:line."""
+    return WorkbenchError(f"{param.path}: {message}", param.where)
 
 
 class Component:
     """Something a skill holds and starts/stops with itself."""
 
-    param: Parameter | None = None
+    path: str = ""
+    where: str | None = None
+    """The component's parameter and its file:line (set when it is built)."""
+
+    skill: Skill
+
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        """The constructor's arguments, checked against the skill (see module doc)."""
+        return natives(param)
 
     def bind(self, skill: Skill) -> None:
-        """Check the arguments against the skill that holds this component."""
+        """The skill this component serves."""
+        self.skill = skill
 
     def start(self, cycle: Cycle) -> None:
         """The skill starts."""
@@ -45,26 +75,20 @@ class Component:
         """The skill stops."""
 
     def error(self, message: str) -> WorkbenchError:
-        """A WorkbenchError at this component's element."""
-        where = self.param.where if self.param is not None else None
-        path = self.param.path if self.param is not None else type(self).__name__
-        return WorkbenchError(f"{path}: {message}", where)
-
-    def frames(self) -> list[str]:
-        """Temporary frames this component creates at start (scripts), for checks at build."""
-        return []
+        """A WorkbenchError at this component's element (at run time)."""
+        return WorkbenchError(f"{self.path or type(self).__name__}: {message}", self.where)
 
 
 class Monitor(Component):
-    """Watches the running skill and raises an event when its condition holds.
+    """Watches the skill it serves and raises an event when its condition holds.
 
     `check` is called once per control cycle, after the robot state is read
-    and before the command is sent. Return the event name, or None.
-    An undefined ``event`` means ``succeeded``.
+    and the skill's tasks are evaluated, before the command is sent. Return
+    the event name, or None. An undefined ``event`` means ``succeeded``.
     """
 
     def __init__(self, event: str | None = None, **extra: Any) -> None:
-        self.event = event or "succeeded"
+        self.event = event or SUCCEEDED
 
     def check(self, cycle: Cycle) -> str | None:
         raise NotImplementedError
@@ -76,6 +100,11 @@ class Script(Component):
     A script may also take part in each cycle (`step`), e.g. to wait for a
     gripper; `busy` tells the skill it is not done yet.
     """
+
+    @classmethod
+    def frames_made(cls, arguments: dict[str, Any]) -> tuple[str, ...]:
+        """Temporary frames this script makes at start (see module doc)."""
+        return ()
 
     def step(self, cycle: Cycle) -> None:
         """Called each cycle while the skill runs."""

@@ -3,7 +3,8 @@
 - `Task` (task.py): constrains coordinates of a kinematic loop to desired
   values; a controller per coordinate group; per cycle its rows ``J``, the
   desired coordinate velocities and ``errors`` (desired - actual). A
-  `mink.Task`. `JointTask` (joint_task.py): the same on joint coordinates.
+  `mink.Task`; `update_tasks`, the one path that updates tasks each cycle.
+  `JointTask` (joint_task.py): the same on joint coordinates.
 - controllers/: `PositionController`, `VelocityFeedforwardController`,
   `ForceController` (prototypes ``position_controller``,
   ``velocity_feedforward_controller``, ``force_controller``).
@@ -17,28 +18,27 @@
 Typical use, per skill at start and then per cycle::
 
     tree = FrameTree(build_kinematic_model("panda", "tabletop"), joints)
-    loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
-    task = Task.from_parameter(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
+    loop = loop_from_parameters(tree, skill["kinematic_elements"][0])   # workbench.spec
+    task = task_from_parameters(skill["tasks"]["tracking_task"], skill=skill, loop=loop)
     stack = Stack.from_robot(lib["robot"], tree)
     result = stack.solve([[task]], dt=0.004, q=q)
 """
 
-from workbench.control.controllers import (
+from .controllers import (
     Controller,
     ForceController,
     PositionController,
     VelocityFeedforwardController,
 )
-from workbench.control.joint_task import JointCoordinates, JointTask
-from workbench.control.solver import LevelReport, PrioritySolver
-from workbench.control.stack import SolveResult, Stack
-from workbench.control.task import Task
-from workbench.control.weighted import WeightedSolver
+from .joint_task import JointTask
+from .solver import LevelReport, PrioritySolver
+from .stack import SolveResult, Stack
+from .task import Task, TaskSpec, update_tasks
+from .weighted import WeightedSolver
 
 __all__ = [
     "Controller",
     "ForceController",
-    "JointCoordinates",
     "JointTask",
     "LevelReport",
     "PositionController",
@@ -46,6 +46,8 @@ __all__ = [
     "SolveResult",
     "Stack",
     "Task",
+    "TaskSpec",
     "VelocityFeedforwardController",
     "WeightedSolver",
+    "update_tasks",
 ]

@@ -117,7 +117,8 @@ class PrioritySolver:
         rows = tuple(j.shape[0] for j in jacobians)
         if sum(rows) == 0:
             x = np.clip(self._zeros, lower, upper)
-            return x, True, 1, self._report(jacobians, velocities, x, names) if report else []
+            reports = self.level_reports(jacobians, velocities, x, names) if report else []
+            return x, True, 1, reports
         if self.method == "hierarchical":
             x, status = self._hierarchical(jacobians, velocities, lower, upper, rows)
         else:
@@ -126,7 +127,8 @@ class PrioritySolver:
         if status < 0 or not np.all(np.isfinite(x)):
             return np.zeros(self.n), False, status if status < 0 else -100, []
         np.clip(x, lower, upper, out=x)
-        return x, True, status, self._report(jacobians, velocities, x, names) if report else []
+        reports = self.level_reports(jacobians, velocities, x, names) if report else []
+        return x, True, status, reports
 
     # -- the two methods -------------------------------------------------------
 
@@ -182,8 +184,9 @@ class PrioritySolver:
 
     # -- introspection ---------------------------------------------------------
 
-    def _report(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
-                x: np.ndarray, names: Sequence[tuple[str, ...]]) -> list[LevelReport]:
+    def level_reports(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+                      x: np.ndarray, names: Sequence[tuple[str, ...]] = ()) -> list[LevelReport]:
+        """The report of each level for the solution `x` (see module doc)."""
         # rank added by level k = rank(J_1..J_k) - rank(J_1..J_k-1), from the singular
         # values of all the stacks J_1..J_k at once: one batched SVD (zero rows pad)
         p = len(jacobians)

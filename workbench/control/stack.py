@@ -38,10 +38,11 @@ from typing import Any
 
 import numpy as np
 
-from workbench.control.solver import LevelReport, PrioritySolver
-from workbench.control.task import Task
-from workbench.errors import WorkbenchError
-from workbench.kinematics.frames import FrameTree
+from ..errors import WorkbenchError
+from ..kinematics.frames import FrameTree
+from ..robot.description import RobotDescription
+from .solver import LevelReport, PrioritySolver
+from .task import Task, update_tasks
 
 _RESYNC = 0.05  # rad: a commanded position this far from the measured one is dropped
 
@@ -71,7 +72,7 @@ class SolveResult:
                 self._levels = []
             else:
                 solver, jacobians, velocities, names = self._pending
-                self._levels = solver._report(jacobians, velocities, self.qdot, names)
+                self._levels = solver.level_reports(jacobians, velocities, self.qdot, names)
                 self._pending = None
         return self._levels
 
@@ -123,32 +124,27 @@ class Stack:
         self.solver = PrioritySolver(n, method, tolerance)
         self.report = report
         self._qpos = tree.data.qpos
-        self._qpos_index = tree._qpos_index
+        self._qpos_index = tree.qpos_index
         self.bounds = (np.zeros(n), np.zeros(n))
         """The q̇ bounds of the last solve (lower, upper)."""
 
     @classmethod
-    def from_robot(cls, robot: Any, tree: FrameTree, **options: Any) -> Stack:
-        """A stack with the limits and F/T sensor of a robot descriptor (``lib["robot"]``).
+    def from_robot(cls, robot: RobotDescription | Any, tree: FrameTree,
+                   **options: Any) -> Stack:
+        """A stack with the limits and F/T sensor of a robot's description (or of its
+        descriptor parameter, ``lib["robot"]``).
 
         ``acceleration=True`` also bounds each cycle's change of q̇ by the
         descriptor's ``acceleration_limit`` (as the execution loop does: no
         velocity steps, so no inertial force spikes at the wrist sensor).
         """
-        def values(key: str) -> list[float]:
-            value = robot[key].value if key in robot else None
-            if value is None:
-                raise WorkbenchError(f"robot descriptor: '{key}' is undefined", robot.where)
-            return value
-        sensor = None
-        if "sensor" in robot and "site" in robot["sensor"]:
-            sensor = robot["sensor"]["site"].value
-        options.setdefault("sensor_frame", sensor)
-        if (options.pop("acceleration", False) and "acceleration_limit" in robot
-                and robot["acceleration_limit"].value is not None):
-            options.setdefault("acceleration_limit", robot["acceleration_limit"].value)
-        return cls(tree, values("position_lower"), values("position_upper"),
-                   values("velocity_limit"), **options)
+        if not isinstance(robot, RobotDescription):
+            robot = RobotDescription.from_parameter(robot)
+        options.setdefault("sensor_frame", robot.sensor_site)
+        if options.pop("acceleration", False) and robot.acceleration_limit is not None:
+            options.setdefault("acceleration_limit", robot.acceleration_limit)
+        return cls(tree, robot.position_lower, robot.position_upper, robot.velocity_limit,
+                   **options)
 
     @property
     def method(self) -> str:
@@ -211,27 +207,22 @@ class Stack:
 
     def update(self, levels: Sequence[Sequence[Task]], dt: float,
                wrench: np.ndarray | None = None) -> None:
-        """Evaluate each loop once and update every task (the tree is already posed)."""
-        states: dict[int, Any] = {}
+        """Evaluate each loop once and update every task (the tree is already posed):
+        `workbench.control.task.update_tasks` with the sensor's `wrench` expressed at
+        each force-controlled task's feature frame."""
         wrenches: dict[int, np.ndarray] = {}
-        for level in levels:
-            for task in level:
-                key = id(task.loop)
-                state = states.get(key)
-                if state is None:
-                    state = states[key] = task.loop.evaluate()
-                feature_wrench = None
-                if task.needs_wrench:
-                    feature_wrench = wrenches.get(key)
-                    if feature_wrench is None:
-                        feature_wrench = wrenches[key] = self._wrench_at(task, wrench)
-                task.update(state, dt, feature_wrench)
 
-    def _wrench_at(self, task: Task, wrench: np.ndarray | None) -> np.ndarray:
-        if wrench is None or self.sensor_frame is None:
-            raise WorkbenchError(f"task '{task.name}' is force controlled: pass the sensor's "
-                                 "wrench (and give the stack the sensor frame)", task.where)
-        return task.loop.wrench(self.sensor_frame, wrench)
+        def at_feature_frame(task: Task) -> np.ndarray:
+            found = wrenches.get(id(task.loop))
+            if found is None:
+                if wrench is None or self.sensor_frame is None:
+                    raise WorkbenchError(f"task '{task.name}' is force controlled: pass the "
+                                         "sensor's wrench (and give the stack the sensor "
+                                         "frame)", task.where)
+                found = wrenches[id(task.loop)] = task.loop.wrench(self.sensor_frame, wrench)
+            return found
+
+        update_tasks((task for level in levels for task in level), dt, at_feature_frame)
 
     def solve(self, levels: Sequence[Sequence[Task]], dt: float, q: np.ndarray | None = None,
               wrench: np.ndarray | None = None, *, update: bool = True) -> SolveResult:

@@ -16,15 +16,18 @@ at the loop's feature frame), `update` produces
 
 The solver (`workbench.control.stack.Stack`) asks for ``J q̇ = velocity``.
 
-From the parameter model (`Task.from_parameter(param, skill=..., loop=...)`),
-by the paper's conventions (`workbench.model.conventions`): undefined
-``coordinates`` means all feature coordinates, undefined ``desired`` zeros, a
-``desired`` list as long as all coordinates is indexed by name. Each
-``controller_assignment`` gives its controller the task's coordinates among
-its own ``coordinates`` (undefined: all of the task's). A coordinate named by
-an assignment that the loop does not have, one assigned twice, or a task
-coordinate left without a controller is a `WorkbenchError` at the place of
-the element concerned, at instantiation, never in the loop.
+From the parameter model: `workbench.spec.tasks` reads a ``task``
+parameter by the paper's conventions (`workbench.model.conventions`) into a
+`TaskSpec` -- undefined ``coordinates`` means all feature coordinates,
+undefined ``desired`` zeros, a ``desired`` list as long as all coordinates
+is indexed by name; each ``controller_assignment`` gives its controller the
+task's coordinates among its own ``coordinates`` (undefined: all of the
+task's) -- and checks it there, at the file:line of the element concerned.
+`Task.from_spec` builds the task of a checked spec without checking again;
+`Task(...)` (Python) checks its arguments.
+
+Tasks are updated on one path, `update_tasks`: a skill's evaluation each
+cycle and `Stack.update` both call it.
 
 mink's conventions. `Task` is a `mink.Task`: ``compute_jacobian(configuration)``
 is ``jacobian`` with one column per degree of freedom of mink's model (zero
@@ -37,35 +40,40 @@ the last `update`; the configuration argument is not read again.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import mink
 import numpy as np
 
-from workbench.control.controllers import Controller
-from workbench.control.controllers.force import wrench_component
-from workbench.errors import WorkbenchError
-from workbench.kinematics.loop import LoopState
+from ..errors import WorkbenchError
+from ..kinematics.indices import contiguous
+from ..kinematics.loop import LoopState
+from .controllers import Controller, ControllerSpec
+from .controllers.force import wrench_component
 
 ANGLES = frozenset({"roll", "pitch", "yaw", "theta", "azimuth", "elevation"})
 """Coordinates whose errors are wrapped to [-pi, pi]."""
 
 
-def _force_assigned(param: Any, coordinate: str) -> bool:
-    """Whether a task's coordinate is force controlled (its desired value is a torque)."""
-    for assignment in param["controller_assignments"]:
-        listed = assignment["coordinates"].value if "coordinates" in assignment else None
-        content = assignment["controller"].content if "controller" in assignment else None
-        if (listed is None or coordinate in listed) and content is not None \
-                and content.is_a("force_controller"):
-            return True
-    return False
-
-
 def wrap(angle: np.ndarray) -> np.ndarray:
     """Angles mapped to [-pi, pi)."""
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
+
+
+@dataclass(frozen=True)
+class TaskSpec:
+    """A task as a skill's spec holds it, checked (`workbench.spec.tasks`)."""
+
+    name: str
+    path: str
+    where: str | None
+    coordinates: tuple[str, ...]
+    desired: tuple[float, ...]
+    """In the order of `coordinates` (forces for force-controlled ones)."""
+    controllers: tuple[ControllerSpec, ...]
+    """Each with the task coordinates it is assigned, together covering each once."""
 
 
 class Task(mink.Task):
@@ -89,46 +97,66 @@ class Task(mink.Task):
                  controllers: Sequence[tuple[Sequence[str], Controller]], *,
                  name: str | None = None, where: str | None = None,
                  nv: int | None = None, dofs: Sequence[int] | slice | None = None) -> None:
-        self.loop = loop
-        self.name = name or "task"
-        self.where = where
-        self.coordinates: tuple[str, ...] = tuple(coordinates)
-        k = len(self.coordinates)
-        super().__init__(cost=np.ones(k), gain=1.0)
+        name = name or "task"
+        coordinates = tuple(coordinates)
         known = tuple(loop.coordinates)
-        missing = [c for c in self.coordinates if c not in known]
+        missing = [c for c in coordinates if c not in known]
         if missing:
-            raise WorkbenchError(f"task '{self.name}': unknown coordinate '{missing[0]}' "
+            raise WorkbenchError(f"task '{name}': unknown coordinate '{missing[0]}' "
                                  f"(the loop gives {', '.join(known)})", where)
-        if len(set(self.coordinates)) != k:
-            raise WorkbenchError(f"task '{self.name}': a coordinate is listed twice", where)
-        self.index = _as_slice([known.index(c) for c in self.coordinates])
-        self.desired = np.zeros(k)
-        self.set_desired(desired)
-        self._groups: list[tuple[np.ndarray, Controller]] = []
-        owner: dict[str, Controller] = {}
-        for names, controller in controllers:
-            rows = [self.coordinates.index(c) for c in names if c in self.coordinates]
+        if len(set(coordinates)) != len(coordinates):
+            raise WorkbenchError(f"task '{name}': a coordinate is listed twice", where)
+        owner: set[str] = set()
+        for names, _controller in controllers:
             for c in names:
-                if c not in self.coordinates:
+                if c not in coordinates:
                     continue
                 if c in owner:
-                    raise WorkbenchError(f"task '{self.name}': coordinate '{c}' has two "
+                    raise WorkbenchError(f"task '{name}': coordinate '{c}' has two "
                                          "controllers", where)
-                owner[c] = controller
-            if rows:
-                self._groups.append((_as_slice(sorted(rows)), controller))
-        uncovered = [c for c in self.coordinates if c not in owner]
+                owner.add(c)
+        uncovered = [c for c in coordinates if c not in owner]
         if uncovered:
-            raise WorkbenchError(f"task '{self.name}': coordinate '{uncovered[0]}' has no "
+            raise WorkbenchError(f"task '{name}': coordinate '{uncovered[0]}' has no "
                                  "controller (no controller_assignment lists it)", where)
+        self._setup(loop, coordinates, desired, controllers, name, where, nv, dofs)
+
+    @classmethod
+    def from_spec(cls, spec: TaskSpec, loop: Any, *, nv: int | None = None,
+                  dofs: Sequence[int] | slice | None = None) -> Task:
+        """The task of a checked spec over `loop` (whose coordinates the spec names)."""
+        task = cls.__new__(cls)
+        controllers = [(c.coordinates, c.build()) for c in spec.controllers]
+        task._setup(loop, spec.coordinates, spec.desired, controllers, spec.name, spec.where,
+                    nv, dofs)
+        return task
+
+    def _setup(self, loop: Any, coordinates: tuple[str, ...],
+               desired: Mapping[str, float] | Sequence[float] | None,
+               controllers: Sequence[tuple[Sequence[str], Controller]], name: str,
+               where: str | None, nv: int | None, dofs: Sequence[int] | slice | None) -> None:
+        self.loop = loop
+        self.name = name
+        self.where = where
+        self.coordinates: tuple[str, ...] = coordinates
+        k = len(coordinates)
+        super().__init__(cost=np.ones(k), gain=1.0)
+        known = tuple(loop.coordinates)
+        self.index = contiguous([known.index(c) for c in coordinates])
+        self.desired = np.zeros(k)
+        self.set_desired(desired)
+        self._groups: list[tuple[slice | np.ndarray, Controller]] = []
+        for names, controller in controllers:
+            rows = [coordinates.index(c) for c in names if c in coordinates]
+            if rows:
+                self._groups.append((contiguous(sorted(rows)), controller))
         force_rows = [i for rows, c in self._groups if c.quantity == "force"
                       for i in range(k)[rows]]
         self._force_rows = np.array(sorted(force_rows), dtype=int)
         self._force_components = np.array(
-            [wrench_component(self.coordinates[i]) for i in self._force_rows], dtype=int)
+            [wrench_component(coordinates[i]) for i in self._force_rows], dtype=int)
         self.needs_wrench = bool(force_rows)
-        self._angles = np.array([i for i, c in enumerate(self.coordinates)
+        self._angles = np.array([i for i, c in enumerate(coordinates)
                                  if c.rsplit(".", 1)[-1] in ANGLES
                                  and i not in set(force_rows)], dtype=int)
         self.jacobian = np.zeros((k, 0))
@@ -137,102 +165,14 @@ class Task(mink.Task):
         """Desired coordinate velocities at the last update."""
         self.error = np.zeros(k)
         """desired - actual (or force error) at the last update, as an array."""
-        self.errors: dict[str, float] = dict.fromkeys(self.coordinates, 0.0)
+        self.errors: dict[str, float] = dict.fromkeys(coordinates, 0.0)
         """``{coordinate: desired - actual}`` at the last update (see module doc)."""
         self.dt = 0.0
         self._nv = nv
         if dofs is None and hasattr(loop, "tree"):
-            dofs = loop.tree._dof_index
+            dofs = loop.tree.dof_index
         self._dofs = dofs
         self._jac_nv: np.ndarray | None = None
-
-    # -- construction from the parameter model -------------------------------
-
-    @classmethod
-    def from_parameter(cls, param: Any, *, skill: Any, loop: Any, **context: Any) -> Task:
-        """The task a ``task`` parameter of `skill` describes, over `loop`.
-
-        Raises:
-            WorkbenchError: at the file:line of the element concerned (see
-                module doc); several problems are reported together.
-        """
-        from workbench.instantiate import instantiate
-        from workbench.model import conventions
-
-        name = param.id or param.path
-        try:
-            coordinates = conventions.selected(skill, param["coordinates"])
-        except WorkbenchError as err:
-            raise _at_value(err, param["coordinates"]) from None
-        known = set(loop.coordinates)
-        bad = [c for c in coordinates if c not in known]
-        if bad:
-            raise WorkbenchError(
-                f"{param['coordinates'].path}: coordinate '{bad[0]}' is not a coordinate of "
-                f"the loop ({', '.join(loop.coordinates)})",
-                param["coordinates"].where or param.where)
-        try:
-            desired = conventions.desired_by_coordinate(skill, param)
-        except WorkbenchError as err:
-            raise _at_value(err, param["desired"]) from None
-        pitch = desired.get("pitch")
-        if pitch is not None and abs(pitch) > np.pi / 2 and not _force_assigned(param, "pitch"):
-            # rpy's pitch lies in [-pi/2, pi/2]: such a target could never be reached
-            raise _at_value(WorkbenchError(
-                f"{param['desired'].path}: a pitch of {pitch:g} rad lies outside "
-                "[-pi/2, pi/2], where roll-pitch-yaw coordinates never reach it; give the "
-                "same orientation with |pitch| <= pi/2 (roll and yaw turned by pi)"),
-                param["desired"]) from None
-        every = set(conventions.feature_coordinates(skill)) | known
-        problems: list[WorkbenchError] = []
-        controllers: list[tuple[list[str], Controller]] = []
-        owner: dict[str, str] = {}
-        for assignment in param["controller_assignments"]:
-            where = assignment.where
-            listed = assignment["coordinates"].value if "coordinates" in assignment else None
-            names = list(coordinates) if listed is None else list(listed)
-            unknown = [c for c in names if c not in every]
-            if unknown:
-                place = assignment["coordinates"]
-                problems.append(WorkbenchError(
-                    f"{place.path}: unknown coordinate '{unknown[0]}' (the loop gives "
-                    f"{', '.join(loop.coordinates)})", place.where or where))
-                continue
-            mine = [c for c in coordinates if c in names]
-            twice = [c for c in mine if c in owner]
-            if twice:
-                problems.append(WorkbenchError(
-                    f"{assignment.path}: coordinate '{twice[0]}' already has a controller "
-                    f"({owner[twice[0]]})", where))
-                continue
-            if not mine:
-                continue
-            content = assignment["controller"].content if "controller" in assignment else None
-            if content is None:
-                problems.append(WorkbenchError(f"{assignment.path}: no controller given",
-                                               where))
-                continue
-            try:
-                controller = instantiate(content)
-                if not isinstance(controller, Controller):
-                    raise WorkbenchError(f"{content.path}: {type(controller).__name__} is not "
-                                         "a controller", content.where)
-                controller.bind(mine, content.where or where)
-            except WorkbenchError as err:
-                problems.extend(err.problems)
-                continue
-            for c in mine:
-                owner[c] = assignment.path
-            controllers.append((mine, controller))
-        uncovered = [c for c in coordinates if c not in owner]
-        if uncovered and not problems:
-            problems.append(WorkbenchError(
-                f"task '{name}': coordinate '{uncovered[0]}' has no controller (no "
-                "controller_assignment lists it)", param.where))
-        if problems:
-            raise WorkbenchError.several(problems)
-        return cls(loop, coordinates, desired, controllers, name=name, where=param.where,
-                   **context)
 
     # -- every cycle -----------------------------------------------------------
 
@@ -302,24 +242,27 @@ class Task(mink.Task):
         return f"Task({self.name!r}, coordinates={list(self.coordinates)})"
 
 
-def _at_value(err: WorkbenchError, param: Any) -> WorkbenchError:
-    """`err` placed where the offending value was set (a reference's target).
+def update_tasks(tasks: Iterable[Task], dt: float,
+                 wrench: Callable[[Task], np.ndarray | None] | None = None,
+                 states: dict[int, LoopState] | None = None) -> None:
+    """Update each task at this cycle's state of its loop (the tree already posed).
 
-    The conventions report a reference's own line (``coordinates -> axes`` in
-    the library's skill); the user's mistake is where ``axes`` was given.
+    The one path by which tasks are updated. Each loop is evaluated once
+    (tasks sharing a loop share the evaluation); `states` may hold loops
+    evaluated already (by ``id(loop)``) and receives the others. `wrench(task)`
+    gives the wrench at the feature frame of the task's loop, asked only for a
+    force-controlled task.
     """
-    try:
-        source = param.explain().source
-    except WorkbenchError:
-        source = None
-    where = source.where if source is not None else None
-    if where is None or where == err.where:
-        return err
-    return WorkbenchError(f"{err.message} (read through {param.path} at {err.where})", where)
-
-
-def _as_slice(index: list[int]) -> slice | np.ndarray:
-    """A slice (views, no copies) when the indices are consecutive, else an index array."""
-    if index and index == list(range(index[0], index[0] + len(index))):
-        return slice(index[0], index[0] + len(index))
-    return np.array(index, dtype=int)
+    states = {} if states is None else states
+    for task in tasks:
+        loop = task.loop
+        state = states.get(id(loop))
+        if state is None:
+            state = states[id(loop)] = loop.evaluate()
+        feature_wrench = None
+        if task.needs_wrench:
+            if wrench is None:
+                raise WorkbenchError(f"task '{task.name}' is force controlled and needs the "
+                                     "wrench at the feature frame", task.where)
+            feature_wrench = wrench(task)
+        task.update(state, dt, feature_wrench)

@@ -17,8 +17,8 @@ from collections.abc import Sequence
 import mink
 import numpy as np
 
-from workbench.control.stack import Stack
-from workbench.control.task import Task
+from .stack import Stack
+from .task import Task
 
 
 class WeightedSolver:
@@ -38,7 +38,7 @@ class WeightedSolver:
         self.level_weight = level_weight
         self.damping = damping
         self.solver = solver
-        self._dofs = tree._dof_index
+        self._dofs = tree.dof_index
 
     def weigh(self, levels: Sequence[Sequence[Task]]) -> list[Task]:
         """The tasks in one list, each task's cost set from its level."""

@@ -2,7 +2,8 @@
 
 Their tasks are solved together, strictly prioritized in the depth-first order
 of the sub-skills; the first event raised inside ends the concurrency with
-that event.
+that event. Sub-skills that run at once may not make the same temporary
+frame (checked when the spec is built).
 """
 
 from __future__ import annotations
@@ -10,22 +11,22 @@ from __future__ import annotations
 from ..errors import WorkbenchError
 from .composite import CompositeSkill
 from .cycle import Cycle
-from .skill import Skill
+from .skill import Skill, SkillSpec
 
 
 class ConcurrencySkill(CompositeSkill):
-    def _build_children(self) -> list[Skill]:
-        kids = super()._build_children()
+    @classmethod
+    def check_spec(cls, spec: SkillSpec) -> SkillSpec:
         made: dict[str, str] = {}
-        for kid in kids:  # they all start at once: one frame name, one maker
+        for kid in spec.children:  # they all start at once: one frame name, one maker
             for frame, maker in kid.made_frames().items():
                 if frame in made:
                     raise WorkbenchError(
-                        f"{self.path}: {made[frame]} and {maker} run at once and both make "
+                        f"{spec.path}: {made[frame]} and {maker} run at once and both make "
                         f"the temporary frame '{frame}'; give one of them another name",
-                        kid.param.where)
+                        kid.where)
                 made[frame] = maker
-        return kids
+        return spec
 
     def start(self, cycle: Cycle) -> None:
         super().start(cycle)

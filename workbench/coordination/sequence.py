@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from .composite import CompositeSkill
 from .cycle import Cycle
+from .events import SUCCEEDED
 from .skill import Skill
 
 
@@ -26,17 +27,17 @@ class SequenceSkill(CompositeSkill):
             return [self.children[self.current]]
         return []
 
-    def check(self, cycle: Cycle) -> list[tuple[Skill, str]]:
+    def raised(self, cycle: Cycle) -> str | None:
         if not self.children:
-            return [(self, "succeeded")]
-        return super().check(cycle)
+            return SUCCEEDED
+        return super().raised(cycle)
 
     def on_child_event(self, child: Skill, event: str, cycle: Cycle) -> str | None:
-        if event != "succeeded":
+        if event != SUCCEEDED:
             return event
         child.stop(cycle)
         self.current += 1
         if self.current >= len(self.children):
-            return "succeeded"
+            return SUCCEEDED
         self.children[self.current].start(cycle)
         return None

@@ -1,170 +1,188 @@
 """A skill as a state of a hierarchical statechart (DESIGN §7).
 
-Lifecycle: ``start`` (scripts start, kinematic loops and tasks are built,
-monitors reset) → ``step`` each cycle (loops evaluated, tasks updated) →
-``stop`` (scripts stop, e.g. temporary frames removed). Monitors raise
-events; the run processes a cycle's events one after another, each
-run-to-completion, at the end of that cycle (`dispatch`).
+Lifecycle: ``start`` (scripts start, kinematic loops are attached to the
+frames as they are now, monitors reset) → ``step`` each cycle (loops
+evaluated, tasks updated) → ``stop`` (scripts stop, e.g. temporary frames
+removed). Which events a cycle raises and how they are processed is
+`workbench.coordination.interpreter`'s (its docstring states the rules).
+
+A skill is built once per run from its spec (`SkillSpec`, made and checked
+from the parameters by `workbench.spec.skill_spec`): its loops, tasks,
+monitors and scripts are built here, from the spec alone, and kept for the
+run; `refresh` takes the loops and tasks of a new spec (after an edit).
 
 Rules this module decides where DESIGN is silent (each pinned by a test):
 
-- Monitors are checked in pre-order: a skill's own monitors before those of
-  its active sub-skills, sub-skills in their order (a skill raises at most one
-  event a cycle: its first monitor whose condition holds). The cycle's events
-  are then processed one after another, each run-to-completion; an event
-  whose skill was stopped (or restarted) by an earlier one is dropped.
 - A skill's tasks come before its sub-skills' tasks in the priority order.
-- An undefined monitor ``event`` is ``succeeded``.
 - A plain ``skill`` may not hold sub-skills: compose with ``sequence_skill``,
-  ``concurrency_skill`` or ``statechart_skill``.
-- Everything that can be checked before a run is checked when the skill is
-  built (frames, coordinates, controller parameters, transitions), so a bad
-  parameter is a `WorkbenchError` at its file:line, never a failure in the loop.
+  ``concurrency_skill`` or ``statechart_skill`` (`holds_sub_skills`).
+- Everything that can be checked before a run is checked when the spec is
+  built (frames, coordinates, controller parameters, transitions, each
+  component against its skill), so a bad parameter is a `WorkbenchError` at
+  its file:line, never a failure in the loop.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from collections.abc import Container
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
-import pinocchio as pin
 
-from ..errors import WorkbenchError
-from ..instantiate import implementation_class, instantiate
-from ..kinematics.from_parameters import loop_from_parameters
-from ..kinematics.loop import KinematicLoop
+from ..control.task import Task, TaskSpec, update_tasks
+from ..instantiate import Implementation
+from ..kinematics.loop import KinematicLoop, LoopSpec
 
 if TYPE_CHECKING:
     from ..kinematics import FrameTree
     from ..model import Parameter
+    from ..robot import RobotDescription
     from .cycle import Cycle
 
 
+# -- the spec: a skill tree as plain values ------------------------------------
+
+@dataclass(frozen=True)
+class ComponentSpec:
+    """A monitor or script: its class and the (checked) arguments of its constructor."""
+
+    implementation: Implementation
+    arguments: dict[str, Any]
+    frames: tuple[str, ...]
+    """Temporary frames it makes when its skill starts (scripts)."""
+    path: str
+    where: str | None
+
+    def build(self, skill: Skill) -> Any:
+        """The component, bound to the skill it serves."""
+        component = self.implementation.load()(**self.arguments)
+        component.path, component.where = self.path, self.where
+        bind = getattr(component, "bind", None)
+        if bind is not None:
+            bind(skill)
+        return component
+
+
+@dataclass(frozen=True)
+class TransitionSpec:
+    """``transition``: on `event` of state `source`, go to `target` or end with `outcome`."""
+
+    source: str | None
+    event: str
+    target: str | None
+    outcome: str | None
+    path: str
+    where: str | None
+
+
+@dataclass(frozen=True)
+class SkillSpec:
+    """A skill and its sub-skills as checked values: what a run, a worker process or a
+    viewer receives (picklable). Built by `workbench.spec.skill_spec`."""
+
+    implementation: Implementation
+    id: str | None
+    label: str
+    path: str
+    where: str | None
+    robot: RobotDescription
+    loops: tuple[LoopSpec, ...] = ()
+    coordinates: tuple[str, ...] = ()
+    """The feature coordinates of all its loops, in order."""
+    tasks: tuple[TaskSpec, ...] = ()
+    scripts: tuple[ComponentSpec, ...] = ()
+    monitors: tuple[ComponentSpec, ...] = ()
+    children: tuple[SkillSpec, ...] = ()
+    transitions: tuple[TransitionSpec, ...] = ()
+    """Its ``transitions`` list as given."""
+    table: tuple[TransitionSpec, ...] = ()
+    """A statechart's: the transitions it takes, one per (state, event), ``source`` set."""
+    initial: str | None = None
+    initial_where: str | None = None
+
+    def made_frames(self) -> dict[str, str]:
+        """Temporary frames the scripts of this skill and its sub-skills make: name → skill."""
+        out = {f: self.path for s in self.scripts for f in s.frames}
+        for child in self.children:
+            out.update(child.made_frames())
+        return out
+
+
+@dataclass
+class SkillScope:
+    """A skill while its spec is built: what its components check themselves against
+    (`workbench.components.base.Component.specify`)."""
+
+    param: Parameter
+    path: str
+    coordinates: tuple[str, ...]
+    tasks: tuple[TaskSpec, ...]
+    loops: tuple[LoopSpec, ...]
+    frames: Container[str] = field(repr=False)
+    """The frame names known there (the tree's, and those its scripts will make)."""
+
+
+# -- the runtime skill -----------------------------------------------------------
+
 @dataclass
 class BuildContext:
-    """What building a skill tree needs: the frame tree and the robot descriptor."""
+    """What building a skill tree from its spec needs: the frame tree and the robot."""
 
     tree: FrameTree
-    robot: Parameter
-    sensor_frame: str = ""
-    base_link: str = ""
-
-    def __post_init__(self) -> None:
-        # read once: the loop must not walk the parameter model every cycle
-        self.sensor_frame = str(self.robot["sensor"]["site"].value)
-        self.base_link = str(self.robot["base_link"].value)
+    robot: RobotDescription
 
 
-def build_skill(param: Parameter, build: BuildContext, parent: Skill | None = None) -> Skill:
-    """The runtime skill a skill parameter describes (its class from meta.implementation)."""
-    klass = implementation_class(param)
-    if klass is None or not issubclass(klass, Skill):
-        raise WorkbenchError(f"{param.path} ({param.prototype}) is not a skill", param.where)
-    return klass(param, build, parent)
+def build_skill(spec: SkillSpec, build: BuildContext, parent: Skill | None = None) -> Skill:
+    """The runtime skill (and its sub-skills) of a checked spec."""
+    return spec.implementation.load()(spec, build, parent)
 
 
 class Skill:
     """A skill: kinematic loops, tasks, monitors, scripts; a state of the statechart."""
 
-    def __init__(self, param: Parameter, build: BuildContext, parent: Skill | None = None) -> None:
-        self.param = param
+    holds_sub_skills: ClassVar[bool] = False
+    """Whether its ``skills`` list may hold sub-skills (the composite skills)."""
+
+    def __init__(self, spec: SkillSpec, build: BuildContext, parent: Skill | None = None) -> None:
+        self.spec = spec
         self.build = build
         self.parent = parent
-        self.label = param.id or f"{param.prototype}"
-        self.path = param.path
-        self.scripts = [self._component(p) for p in param["scripts"]]
-        self.monitors = [self._component(p) for p in param["monitors"]]
-        self.loop_params = [p for p in param["kinematic_elements"]
-                            if "feature_chains" in p and "robot_chains" in p]
-        self.task_params = list(param["tasks"])
+        self.id = spec.id
+        self.label = spec.label
+        self.path = spec.path
         self.active = False
-        self.starts = 0  # how often it started: an event of an earlier run is stale
+        self.starts = 0  # how often it started: an event of an earlier start is stale
         self.started_at = 0.0
-        self.loops: list[KinematicLoop] = []
-        self.tasks: list[Any] = []
-        self.coordinate_names: tuple[str, ...] = ()
+        self.sensor_frame = build.robot.sensor_site
         self.values = np.zeros(0)
         self.jacobian = np.zeros((0, build.tree.n_joints))
         self._wrench: np.ndarray | None = None
         self._cycle: Cycle | None = None
         self.errors: dict[str, float] = {}
-        self.children: list[Skill] = []
-        self._check()
+        self._take(spec)
+        self.scripts = [s.build(self) for s in spec.scripts]
+        self.monitors = [m.build(self) for m in spec.monitors]
+        self.children: list[Skill] = [build_skill(c, build, self) for c in spec.children]
 
-    @classmethod
-    def from_parameter(cls, param: Parameter, build: BuildContext,
-                       parent: Skill | None = None) -> Skill:
-        return cls(param, build, parent)
-
-    # ------------------------------------------------------------- building
-    def _component(self, param: Parameter) -> Any:
-        obj = instantiate(param)
-        obj.param = param
-        return obj
-
-    def _build_children(self) -> list[Skill]:
-        subs = list(self.param["skills"])
-        if subs:
-            raise WorkbenchError(
-                f"{self.path} is a plain skill with sub-skills: use sequence_skill, "
-                "concurrency_skill or statechart_skill", self.param.where)
-        return []
-
-    def _check(self) -> None:
-        """Build the sub-skills, then loops and tasks once, with the frames this skill's
-        scripts will make standing in (its sub-skills start after them, so they may use
-        them too); bind the components."""
+    def _take(self, spec: SkillSpec) -> None:
+        """Loops and tasks of the spec, built once (frames attached at each start)."""
         tree = self.build.tree
-        placeholders = [f for s in self.scripts for f in s.frames() if f not in tree]
-        for name in placeholders:
-            tree.add_frame(name, self.build.base_link, pin.SE3.Identity())
-        try:
-            self.children = self._build_children()
-            self._make_loops_and_tasks()
-            for c in self.scripts + self.monitors:
-                c.bind(self)
-        finally:
-            for name in reversed(placeholders):
-                tree.remove_frame(name)
-            self.loops, self.tasks = [], []
-
-    def made_frames(self) -> dict[str, str]:
-        """Temporary frames the scripts of this skill and its sub-skills make: name → skill."""
-        out = {f: self.path for s in self.scripts for f in s.frames()}
-        for child in self.children:
-            out.update(child.made_frames())
-        return out
-
-    def _make_loops_and_tasks(self) -> None:
-        from ..control.task import Task
-
-        tree = self.build.tree
-        self.loops = [loop_from_parameters(tree, p) for p in self.loop_params]
-        names: list[str] = []
-        for loop in self.loops:
-            for n in loop.coordinates:
-                if n in names:
-                    raise WorkbenchError(f"{self.path}: coordinate '{n}' is provided by two "
-                                         "kinematic loops", self.param.where)
-                names.append(n)
-        self.coordinate_names = tuple(names)
-        if self.task_params and not self.loops:
-            raise WorkbenchError(f"{self.path} has tasks but no kinematic loop",
-                                 self.param.where)
-        self.tasks = [Task.from_parameter(p, skill=self.param, loop=self.loops[0])
-                      for p in self.task_params]
+        self.spec = spec
+        self.loops = [KinematicLoop.from_spec(loop, tree) for loop in spec.loops]
+        self.coordinate_names: tuple[str, ...] = spec.coordinates
+        self.tasks: list[Task] = [Task.from_spec(t, self.loops[0]) for t in spec.tasks]
 
     # ------------------------------------------------------------ lifecycle
     def start(self, cycle: Cycle) -> None:
-        """Scripts start, loops and tasks are built on the current frames, monitors reset."""
+        """Scripts start, loops are attached to the current frames, monitors reset."""
         self.active = True
         self.starts += 1
         self.started_at = cycle.time
-        cycle.skill = self
         for s in self.scripts:
             s.start(cycle)
-        self._make_loops_and_tasks()
+        for loop in self.loops:
+            loop.attach()
         self.evaluate(cycle)
         for m in self.monitors:
             m.start(cycle)
@@ -181,54 +199,67 @@ class Skill:
             self.values = np.concatenate([s.values for s in states])
             self.jacobian = np.vstack([s.jacobian for s in states])
         self._wrench, self._cycle = None, cycle
+        update_tasks(self.tasks, cycle.dt, self._task_wrench, {id(self.loops[0]): first})
         self.errors = {}
         for task in self.tasks:
-            task.update(first, cycle.dt, self.wrench if task.needs_wrench else None)
             self.errors.update(task.errors)
+
+    def _task_wrench(self, task: Task) -> np.ndarray | None:
+        return self.wrench  # every task of a skill is over its first loop
 
     @property
     def wrench(self) -> np.ndarray | None:
         """The tared sensor wrench at the feature frame of the first loop (this cycle)."""
         if self._wrench is None and self.loops and self._cycle is not None:
-            self._wrench = self.loops[0].wrench(self.build.sensor_frame, self._cycle.wrench)
+            self._wrench = self.loops[0].wrench(self.sensor_frame, self._cycle.wrench)
         return self._wrench
 
     def step(self, cycle: Cycle) -> None:
         """One cycle: this skill and its active sub-skills are evaluated."""
-        cycle.skill = self
         self.evaluate(cycle)
         for s in self.scripts:
             s.step(cycle)
         for child in self.active_children():
             child.step(cycle)
 
-    def check(self, cycle: Cycle) -> list[tuple[Skill, str]]:
-        """The events raised in this cycle, in pre-order: this skill's (its first
-        monitor whose condition holds), then its active sub-skills'."""
-        cycle.skill = self
-        found: list[tuple[Skill, str]] = []
+    def raised(self, cycle: Cycle) -> str | None:
+        """The event this skill raises in this cycle: its first monitor whose
+        condition holds, or None."""
         for m in self.monitors:
             event = m.check(cycle)
             if event is not None:
-                found.append((self, event))
-                break
-        for child in self.active_children():
-            found.extend(child.check(cycle))
-        return found
+                return event
+        return None
 
     def stop(self, cycle: Cycle) -> None:
         """Active sub-skills stop, then monitors and scripts (in reverse order)."""
         for child in self.active_children():
             child.stop(cycle)
-        cycle.skill = self
         for m in reversed(self.monitors):
             m.stop(cycle)
         for s in reversed(self.scripts):
             s.stop(cycle)
         self.active = False
-        self.loops, self.tasks = [], []
+
+    def refresh(self, spec: SkillSpec, cycle: Cycle) -> None:
+        """Take the loops and tasks of `spec` -- this skill's, re-read from the
+        parameters after an edit -- and so do the sub-skills; scripts and monitors
+        keep their state. A running skill is evaluated at once."""
+        self._take(spec)
+        if self.active:
+            for loop in self.loops:
+                loop.attach()
+            self.evaluate(cycle)
+        for child, new in zip(self.children, spec.children, strict=False):
+            child.refresh(new, cycle)
 
     # --------------------------------------------------------- composition
+    @classmethod
+    def check_spec(cls, spec: SkillSpec) -> SkillSpec:
+        """When the spec is built, after its sub-skills: check (and complete) what
+        this kind of skill requires of its composition."""
+        return spec
+
     def active_children(self) -> list[Skill]:
         return []
 
@@ -238,6 +269,8 @@ class Skill:
 
     def task_order(self) -> list[tuple[Skill, Any]]:
         """Active tasks in strict priority order: own first, then sub-skills' depth-first."""
+        if not self.active:
+            return []
         out = [(self, t) for t in self.tasks]
         for child in self.active_children():
             out.extend(child.task_order())
@@ -259,19 +292,3 @@ class Skill:
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} {self.path}>"
-
-
-def dispatch(source: Skill, event: str, cycle: Cycle) -> str | None:
-    """Process one event run-to-completion: up from the skill that raised it.
-
-    Returns the event the root skill ends with, or None when some skill
-    handled it (a sequence went on, a statechart took a transition).
-    """
-    child, parent = source, source.parent
-    while parent is not None:
-        result = parent.on_child_event(child, event, cycle)
-        if result is None:
-            return None
-        event = result
-        child, parent = parent, parent.parent
-    return event

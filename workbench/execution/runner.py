@@ -4,15 +4,19 @@ Each cycle, at the control rate:
 
 1. read the robot (q, q̇, wrench, digital inputs) and pose the frame tree;
 2. every active skill evaluates its kinematic loops and updates its tasks;
-3. monitors are checked (pre-order, see `workbench.coordination.skill`);
+3. monitors are checked (`workbench.coordination.interpreter.raised_events`);
 4. the strict-priority stack solves for q̇ — on failure q̇ = 0 this same cycle
    and the event ``error`` is raised by the highest-priority active skill;
 5. q̇ is commanded; the cycle's events are processed one after another,
-   each run-to-completion (skills stop, the next ones start);
+   each run-to-completion (`workbench.coordination.interpreter.process_events`);
 6. the robot advances one period (physics substeps; paced to real time if asked).
 
 The run ends when the root skill ends with an event, or at the timeout.
 The controller sees only what `RobotInterface.read` gives, never the plant.
+
+A runner runs a skill's spec (`workbench.spec`): given a skill parameter it
+makes the spec itself (and makes it again in `refresh`, after edits);
+`Runner.from_spec` runs a spec made elsewhere (a worker process).
 """
 
 from __future__ import annotations
@@ -23,11 +27,22 @@ from typing import Any
 
 import numpy as np
 
-from ..coordination import BuildContext, Cycle, Skill, build_skill, dispatch
+from ..coordination import (
+    ERROR,
+    BuildContext,
+    Cycle,
+    Raised,
+    Skill,
+    SkillSpec,
+    build_skill,
+    process_events,
+    raised_events,
+)
 from ..errors import WorkbenchError
 from ..kinematics import FrameTree
 from ..model import Parameter
-from ..robot import RobotInterface
+from ..robot import RobotDescription, RobotInterface
+from ..spec import skill_spec
 from .result import RunResult, Trace
 
 Observer = Callable[["Runner"], None]
@@ -40,20 +55,28 @@ class Runner:
     >>> result = runner.run(timeout=10.0)                                    # doctest: +SKIP
     """
 
-    def __init__(self, skill: Parameter, robot_param: Parameter, robot: RobotInterface,
-                 tree: FrameTree, *, method: str = "hierarchical", record: bool = True,
-                 report_levels: bool | str = "lazy") -> None:
+    def __init__(self, skill: Parameter | SkillSpec, robot_param: Parameter | None,
+                 robot: RobotInterface, tree: FrameTree, *, method: str = "hierarchical",
+                 record: bool = True, report_levels: bool | str = "lazy") -> None:
         from ..control.stack import Stack
 
         self.robot = robot
         self.tree = tree
         self.record = record
-        self.build = BuildContext(tree, robot_param)
-        self.root: Skill = build_skill(skill, self.build)
+        self.source = skill if isinstance(skill, Parameter) else None
+        """The skill parameter the spec is made from (None: a spec made elsewhere)."""
+        if isinstance(skill, SkillSpec):
+            self.spec = skill
+        else:
+            assert robot_param is not None, "a skill parameter needs the robot's parameter"
+            self.spec = skill_spec(skill, RobotDescription.from_parameter(robot_param), tree)
+        self.build = BuildContext(tree, self.spec.robot)
+        self.root: Skill = build_skill(self.spec, self.build)
         if method not in ("hierarchical", "sequential", "weighted"):
             raise WorkbenchError(f"solver method '{method}': use hierarchical, sequential or "
                                  "weighted")
-        self.stack = Stack.from_robot(robot_param, tree, report=report_levels, acceleration=True,
+        self.stack = Stack.from_robot(self.spec.robot, tree, report=report_levels,
+                                      acceleration=True,
                                       method="sequential" if method == "sequential"
                                       else "hierarchical")
         self.weighted = None
@@ -81,6 +104,13 @@ class Runner:
         self._order: list[tuple[Skill, Any]] | None = None
         self._levels: list[list[Any]] = []
         self._path = ""
+
+    @classmethod
+    def from_spec(cls, spec: SkillSpec, robot: RobotInterface, tree: FrameTree,
+                  **options: Any) -> Runner:
+        """A runner of a spec made elsewhere (`workbench.spec.skill_spec`), e.g. in
+        another process: `tree` is the frame tree of the same robot and scene."""
+        return cls(spec, None, robot, tree, **options)
 
     # ------------------------------------------------------------------ loop
     def start(self) -> None:
@@ -115,7 +145,7 @@ class Runner:
         try:
             self.root.step(cycle)
             t2 = clock()
-            found = [(skill, event, skill.starts) for skill, event in self.root.check(cycle)]
+            found = raised_events(self.root, cycle)
         except Exception as err:  # noqa: BLE001 - a monitor's or script's bug
             self._fail(err)
             self.robot.wait_cycle()
@@ -135,7 +165,7 @@ class Runner:
         if not result.ok:
             qdot = self._zero
             culprit = order[0][0] if order else self.root
-            found = [(culprit, "error", culprit.starts)]  # before any other event
+            found = [Raised.by(culprit, ERROR)]  # instead of any other event
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
         self.last_result = result
@@ -145,18 +175,13 @@ class Runner:
                 errors.update(task.errors)
             self.trace.append(self.time, self._path, state.q, qdot, cycle.wrench, errors,
                               result)
-        for source, event, starts in found:  # run-to-completion, one after another
-            if self.done or not _still_running(source, starts):
-                continue
-            self.trace.events.append((self.time, source.path, event))
+        if found:
             try:
-                final = dispatch(source, event, cycle)
+                final = process_events(self.root, found, cycle, self._record_event)
             except Exception as err:  # noqa: BLE001 - a skill failed to start or stop
                 self._fail(err)
                 final = None
-            self._order = None
             if final is not None:
-                self.root.stop(cycle)
                 self.robot.command(self._zero)
                 self.event = final
                 self.done = True
@@ -174,6 +199,10 @@ class Runner:
         for observer in self.observers:
             observer(self)
         return self.event if self.done else None
+
+    def _record_event(self, raised: Raised) -> None:
+        self.trace.events.append((self.time, raised.skill.path, raised.event))
+        self._order = None  # the active skills change: a new priority order
 
     def _solve_weighted(self) -> Any:
         from ..control.stack import SolveResult
@@ -197,25 +226,24 @@ class Runner:
             err = WorkbenchError(f"{type(err).__name__}: {err}")
         self.failure = err
         cycle.log.append(f"{self.time:.3f}: {err}")
-        self.trace.events.append((self.time, self.root.path, "error"))
+        self.trace.events.append((self.time, self.root.path, ERROR))
         for skill in reversed(self.root.walk()):
             if skill.active:
                 try:
                     skill.stop(cycle)
                 except Exception as again:  # noqa: BLE001 - keep stopping the others
                     cycle.log.append(f"{self.time:.3f}: while stopping: {again}")
-        self.event = "error"
+        self.event = ERROR
         self.done = True
 
     def refresh(self) -> None:
-        """Re-read the parameters of the running skills (after edits while paused):
-        their loops and tasks are rebuilt; scripts and monitors keep their state."""
+        """Re-read the parameters (after edits while paused): the spec is made again
+        and the skills take its loops and tasks; scripts and monitors keep their state."""
         if self.cycle is None or self.done:
             return
-        for skill in self.root.walk():
-            if skill.active:
-                skill._make_loops_and_tasks()
-                skill.evaluate(self.cycle)
+        if self.source is not None:
+            self.spec = skill_spec(self.source, self.spec.robot, self.tree)
+        self.root.refresh(self.spec, self.cycle)
         self._order = None
 
     def stop(self) -> None:
@@ -261,18 +289,6 @@ class Runner:
             message = f"timed out after {self.time:.3f} s in {self.root.active_path()}"
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
                          bodies, max_wrench, message, status)
-
-
-def _still_running(skill: Skill, starts: int) -> bool:
-    """Whether the skill that raised an event still runs as it did when it raised it."""
-    if skill.starts != starts:
-        return False
-    s: Skill | None = skill
-    while s is not None:
-        if not s.active:
-            return False
-        s = s.parent
-    return True
 
 
 def _pose(value: Any) -> dict[str, list[float]]:

@@ -29,19 +29,35 @@ the x coordinate. The sign is the sensor's, unchanged: MuJoCo's force/torque
 sensor on a site reports the wrench that the site body's parent exerts on it
 (the robot side on the tool side; a hanging tool reads +m g upward, a tool
 pressing down on a table reads a downward force). Taring is the caller's.
+`WRENCH_COMPONENTS` names the components (``fx`` ... ``tz``) and
+`PAIRED_COORDINATES` the coordinate each pairs with (``x`` ... ``yaw``).
+
+Built two ways: `KinematicLoop(tree, robot_chains, feature_chains)` checks the
+loop (`loop_coordinates`) and is ready to evaluate; a skill builds its loops
+once from its spec (`LoopSpec`, checked when the spec was built) with
+`KinematicLoop.from_spec` and `attach`es them to the tree's frames each time
+it starts (a frame its scripts make exists from then on).
+`KinematicLoop.of_joints` gives a loop of joint coordinates alone (a posture).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 
-from workbench.errors import WorkbenchError
-from workbench.kinematics.chains import Chain, JointChain, PoseChain
-from workbench.kinematics.frames import FrameTree
+from ..errors import WorkbenchError
+from .chains import Chain, JointChain, PoseChain
+from .frames import FrameTree
+
+WRENCH_COMPONENTS = ("fx", "fy", "fz", "tx", "ty", "tz")
+"""The components of a wrench ``[force; torque]``, in the order of `KinematicLoop.wrench`."""
+
+PAIRED_COORDINATES = ("x", "y", "z", "roll", "pitch", "yaw")
+"""The feature coordinate each wrench component pairs with (same order: x-fx, ..., yaw-tz)."""
 
 
 class LoopState(NamedTuple):
@@ -52,107 +68,123 @@ class LoopState(NamedTuple):
     jacobian: np.ndarray
 
 
+@dataclass(frozen=True)
+class LoopSpec:
+    """A kinematic loop as checked when a skill's spec is built (`workbench.spec`).
+
+    The chains are plain data (frames and coordinate type); `coordinates` are
+    the loop's feature coordinates, already qualified.
+    """
+
+    name: str | None
+    where: str | None
+    robot_chains: tuple[Chain, ...]
+    feature_chains: tuple[Chain, ...]
+    coordinates: tuple[str, ...]
+
+
+def loop_coordinates(tree: FrameTree, robot_chains: Sequence[Chain],
+                     feature_chains: Sequence[Chain], *, name: str | None = None,
+                     where: str | None = None) -> tuple[str, ...]:
+    """Check a loop against `tree` and return the names of its feature coordinates.
+
+    Raises:
+        WorkbenchError: a chain names an unknown frame, a chain's base is not
+            the previous chain's tip, the two paths do not end at the same
+            frame, or a feature chain provides no coordinates.
+    """
+    robot_chains, feature_chains = tuple(robot_chains), tuple(feature_chains)
+    _check_frames(tree, robot_chains + feature_chains)
+    _check_connected(robot_chains, feature_chains, name, where)
+    names: list[str] = []
+    parts: list[tuple[Chain, slice]] = []
+    for chain in feature_chains:
+        if not chain.is_feature:
+            continue
+        if isinstance(chain, PoseChain):
+            coordinates: tuple[str, ...] = chain.coordinates
+        elif isinstance(chain, JointChain):
+            coordinates = chain.joints or tree.joints
+            _joint_selection(tree, chain, coordinates)
+        else:
+            raise WorkbenchError(f"chain {chain.label!r}: a {type(chain).__name__} "
+                                 "provides no feature coordinates", where=chain.where)
+        parts.append((chain, slice(len(names), len(names) + len(coordinates))))
+        names.extend(coordinates)
+    return _qualified(names, parts)
+
+
 class KinematicLoop:
     """Robot chains and feature chains closing a loop over a `FrameTree`."""
 
     def __init__(self, tree: FrameTree, robot_chains: Sequence[Chain],
                  feature_chains: Sequence[Chain], *, name: str | None = None,
                  where: str | None = None) -> None:
-        """Validate the loop and prepare its evaluation.
+        """Validate the loop (`loop_coordinates`) and prepare its evaluation."""
+        coordinates = loop_coordinates(tree, robot_chains, feature_chains, name=name,
+                                       where=where)
+        self._setup(tree, LoopSpec(name, where, tuple(robot_chains), tuple(feature_chains),
+                                   coordinates))
+        self.attach()
 
-        Raises:
-            WorkbenchError: a chain names an unknown frame, a chain's base is
-                not the previous chain's tip, or the two paths do not end at
-                the same frame.
+    @classmethod
+    def from_spec(cls, spec: LoopSpec, tree: FrameTree) -> KinematicLoop:
+        """The loop of a checked spec, over `tree`; `attach` it before evaluating.
+
+        Its frames are looked up by `attach`, when the skill starts: a frame a
+        script makes at that start exists from then on.
         """
+        loop = cls.__new__(cls)
+        loop._setup(tree, spec)
+        return loop
+
+    def _setup(self, tree: FrameTree, spec: LoopSpec) -> None:
         self.tree = tree
-        self.robot_chains = tuple(robot_chains)
-        self.feature_chains = tuple(feature_chains)
-        self.name = name
-        self.where = where
-        self._check_frames()
-        self._check_connected()
+        self.robot_chains = spec.robot_chains
+        self.feature_chains = spec.feature_chains
+        self.name = spec.name
+        self.where = spec.where
+        self.coordinates: tuple[str, ...] = spec.coordinates
+        """Names of the feature coordinates, in the order of `evaluate`'s values."""
         self._parts: list[tuple[Chain, slice, object]] = []
-        names: list[str] = []
+        self._wrench_chain = next((c for c in reversed(self.feature_chains)
+                                   if c.is_feature and isinstance(c, PoseChain)), None)
+
+    def attach(self) -> KinematicLoop:
+        """Look up the loop's frames in the tree (as they are now) for `evaluate`."""
+        tree = self.tree
+        self._parts = []
+        start = 0
         for chain in self.feature_chains:
             if not chain.is_feature:
                 continue
             if isinstance(chain, PoseChain):
-                coordinates: tuple[str, ...] = chain.coordinates
-                frames: object = (tree._frame(chain.base), tree._frame(chain.tip))
-            elif isinstance(chain, JointChain):
-                coordinates = chain.joints or tree.joints
-                frames = self._joint_selection(chain, coordinates)
+                n = len(chain.coordinates)
+                frames: object = (tree.frame(chain.base), tree.frame(chain.tip))
             else:
-                raise WorkbenchError(f"chain {chain.label!r}: a {type(chain).__name__} "
-                                     "provides no feature coordinates", where=chain.where)
-            self._parts.append((chain, slice(len(names), len(names) + len(coordinates)),
-                                frames))
-            names.extend(coordinates)
-        self.coordinates: tuple[str, ...] = _qualified(names, self._parts)
-        """Names of the feature coordinates, in the order of `evaluate`'s values."""
-        self._wrench_chain = next((c for c in reversed(self.feature_chains)
-                                   if c.is_feature and isinstance(c, PoseChain)), None)
+                selection = _joint_selection(tree, chain, chain.joints or tree.joints)
+                n, frames = len(selection), selection
+            self._parts.append((chain, slice(start, start + n), frames))
+            start += n
+        return self
 
-    # -- validation -----------------------------------------------------------
+    @classmethod
+    def of_joints(cls, tree: FrameTree, joints: Sequence[str] | None = None, *,
+                  name: str = "joints") -> KinematicLoop:
+        """A loop whose coordinates are arm joint positions (default: all of them):
+        a joint chain as the feature chain, as ``robot.chain`` in a joint-space skill.
 
-    def _check_frames(self) -> None:
-        # one problem per misspelled name and place: a frame given once (a skill's
-        # `target`) and used by two chains is one mistake, reported once
-        problems: dict[tuple[str | None, str], tuple[list[str], WorkbenchError]] = {}
-        for chain in self.robot_chains + self.feature_chains:
-            for role in ("base", "tip"):
-                frame = getattr(chain, role)
-                try:
-                    self.tree.check(frame)
-                except WorkbenchError as err:
-                    given = getattr(chain, "frame_where", {}).get(role, chain.where)
-                    via = f" (in chain at {chain.where})" if given != chain.where else ""
-                    key = (given, frame)
-                    if key in problems:
-                        problems[key][0].append(f"{chain.label!r} {role}")
-                        continue
-                    problems[key] = ([f"{chain.label!r} {role}"], WorkbenchError(
-                        f"{err.message}{via}", where=given))
-        if problems:
-            raise WorkbenchError.several([
-                WorkbenchError(f"chain{'s' if len(uses) > 1 else ''} {', '.join(uses)}: "
-                               f"{err.message}", err.where)
-                for uses, err in problems.values()])
-
-    def _check_connected(self) -> None:
-        if not self.robot_chains or not self.feature_chains:
-            raise WorkbenchError(f"kinematic loop {self.name or ''!r} needs robot chains "
-                                 "and feature chains", where=self.where)
-        root = self.robot_chains[0].base
-        ends = []
-        for kind, chains in (("robot", self.robot_chains), ("feature", self.feature_chains)):
-            frame, previous = root, None
-            for chain in chains:
-                if chain.base != frame:
-                    after = (f"the tip of {previous.label!r}" if previous
-                             else "the robot's base, where the loop starts")
-                    raise WorkbenchError(
-                        f"{kind} chain {chain.label!r} does not connect: its base is "
-                        f"{chain.base!r}, but {after} is {frame!r}", where=chain.where)
-                frame, previous = chain.tip, chain
-            ends.append((frame, previous))
-        (robot_end, robot_last), (feature_end, feature_last) = ends
-        if robot_end != feature_end:
-            raise WorkbenchError(
-                f"kinematic loop {self.name or ''!r} does not close: the robot chains end at "
-                f"{robot_end!r} ({robot_last.label!r}), the feature chains at "
-                f"{feature_end!r} ({feature_last.label!r})",
-                where=feature_last.where or self.where)
-
-    def _joint_selection(self, chain: JointChain, joints: Sequence[str]) -> np.ndarray:
-        index = {j: i for i, j in enumerate(self.tree.joints)}
-        missing = [j for j in joints if j not in index]
-        if missing:
-            raise WorkbenchError(f"chain {chain.label!r}: {', '.join(map(repr, missing))} "
-                                 f"not among the arm joints {', '.join(self.tree.joints)}",
-                                 where=chain.where)
-        return np.array([index[j] for j in joints], dtype=int)
+        Raises:
+            WorkbenchError: a joint that is not an arm joint of the tree.
+        """
+        chain = JointChain("", "", "feature", joints=joints, name=name)
+        coordinates = tuple(joints or tree.joints)
+        unknown = [j for j in coordinates if j not in tree.joints]
+        if unknown:
+            raise WorkbenchError(f"unknown joint '{unknown[0]}' (the arm joints are "
+                                 f"{', '.join(tree.joints)})")
+        return cls.from_spec(LoopSpec(name, None, (chain,), (chain,), coordinates),
+                             tree).attach()
 
     # -- evaluation -----------------------------------------------------------
 
@@ -168,12 +200,12 @@ class KinematicLoop:
         for chain, rows, frames in self._parts:
             if isinstance(chain, PoseChain):
                 base, tip = frames  # type: ignore[misc]
-                twist_jac, rotation, translation = tree._relative_jacobian(base, tip)
+                twist_jac, rotation, translation = tree.relative_jacobian_and_pose(base, tip)
                 chain.evaluate(rotation, translation, twist_jac, values[rows],
                                jacobian[rows])
             else:
                 selected = frames
-                values[rows] = tree.data.qpos[tree._qpos_index][selected]  # type: ignore[index]
+                values[rows] = tree.data.qpos[tree.qpos_index][selected]  # type: ignore[index]
                 jacobian[rows] = 0.0
                 jacobian[rows, selected] = np.eye(len(selected))  # type: ignore[arg-type]
         return LoopState(values, self.coordinates, jacobian)
@@ -211,10 +243,74 @@ class KinematicLoop:
         return self._wrench_chain
 
 
-def _qualified(names: list[str], parts: list[tuple[Chain, slice, object]]) -> tuple[str, ...]:
+# -- validation ---------------------------------------------------------------
+
+def _check_frames(tree: FrameTree, chains: tuple[Chain, ...]) -> None:
+    # one problem per misspelled name and place: a frame given once (a skill's
+    # `target`) and used by two chains is one mistake, reported once
+    problems: dict[tuple[str | None, str], tuple[list[str], WorkbenchError]] = {}
+    for chain in chains:
+        for role in ("base", "tip"):
+            frame = getattr(chain, role)
+            try:
+                tree.check(frame)
+            except WorkbenchError as err:
+                given = chain.frame_where.get(role, chain.where)
+                via = f" (in chain at {chain.where})" if given != chain.where else ""
+                key = (given, frame)
+                if key in problems:
+                    problems[key][0].append(f"{chain.label!r} {role}")
+                    continue
+                problems[key] = ([f"{chain.label!r} {role}"], WorkbenchError(
+                    f"{err.message}{via}", where=given))
+    if problems:
+        raise WorkbenchError.several([
+            WorkbenchError(f"chain{'s' if len(uses) > 1 else ''} {', '.join(uses)}: "
+                           f"{err.message}", err.where)
+            for uses, err in problems.values()])
+
+
+def _check_connected(robot_chains: tuple[Chain, ...], feature_chains: tuple[Chain, ...],
+                     name: str | None, where: str | None) -> None:
+    if not robot_chains or not feature_chains:
+        raise WorkbenchError(f"kinematic loop {name or ''!r} needs robot chains "
+                             "and feature chains", where=where)
+    root = robot_chains[0].base
+    ends = []
+    for kind, chains in (("robot", robot_chains), ("feature", feature_chains)):
+        frame, previous = root, None
+        for chain in chains:
+            if chain.base != frame:
+                after = (f"the tip of {previous.label!r}" if previous
+                         else "the robot's base, where the loop starts")
+                raise WorkbenchError(
+                    f"{kind} chain {chain.label!r} does not connect: its base is "
+                    f"{chain.base!r}, but {after} is {frame!r}", where=chain.where)
+            frame, previous = chain.tip, chain
+        ends.append((frame, previous))
+    (robot_end, robot_last), (feature_end, feature_last) = ends
+    if robot_end != feature_end:
+        raise WorkbenchError(
+            f"kinematic loop {name or ''!r} does not close: the robot chains end at "
+            f"{robot_end!r} ({robot_last.label!r}), the feature chains at "
+            f"{feature_end!r} ({feature_last.label!r})",
+            where=feature_last.where or where)
+
+
+def _joint_selection(tree: FrameTree, chain: JointChain, joints: Sequence[str]) -> np.ndarray:
+    index = {j: i for i, j in enumerate(tree.joints)}
+    missing = [j for j in joints if j not in index]
+    if missing:
+        raise WorkbenchError(f"chain {chain.label!r}: {', '.join(map(repr, missing))} "
+                             f"not among the arm joints {', '.join(tree.joints)}",
+                             where=chain.where)
+    return np.array([index[j] for j in joints], dtype=int)
+
+
+def _qualified(names: list[str], parts: list[tuple[Chain, slice]]) -> tuple[str, ...]:
     """Names, with ``label.`` in front of those that occur in more than one chain."""
     result = list(names)
-    for chain, rows, _ in parts:
+    for chain, rows in parts:
         for i in range(rows.start, rows.stop):
             if names.count(names[i]) > 1:
                 result[i] = f"{chain.label}.{names[i]}"

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ...errors import WorkbenchError
+from ...instantiate import natives
 from ...model import conventions
-from ..base import Monitor
+from ..base import Monitor, problem
 
 if TYPE_CHECKING:
     from ...coordination.cycle import Cycle
-    from ...coordination.skill import Skill
+    from ...coordination.skill import SkillScope
+    from ...model import Parameter
 
 
 class ControlErrorMonitor(Monitor):
@@ -19,30 +21,35 @@ class ControlErrorMonitor(Monitor):
     actual); thresholds follow the paper's convention (one per watched
     coordinate, or one per feature coordinate, indexed by name)."""
 
-    def __init__(self, coordinates: list[str] | None = None, errors: list[float] | None = None,
-                 samples: int = 10, event: str | None = None) -> None:
-        super().__init__(event)
-        self.samples = int(samples)
-        self.thresholds: dict[str, float] = {}
-        self._count = 0
-
-    def bind(self, skill: Skill) -> None:
-        assert self.param is not None
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        arguments = natives(param)
+        arguments["samples"] = int(arguments.get("samples", 10))
         try:
-            self.thresholds = conventions.errors_by_coordinate(skill.param, self.param)
+            thresholds = conventions.errors_by_coordinate(skill.param, param)
         except WorkbenchError as err:
-            raise WorkbenchError(err.message, err.where or self.param.where) from None
+            raise WorkbenchError(err.message, err.where or param.where) from None
         controlled = {c for t in skill.tasks for c in t.coordinates}
-        missing = [c for c in self.thresholds if c not in controlled]
+        missing = [c for c in thresholds if c not in controlled]
         if missing:
-            raise self.error(f"coordinate '{missing[0]}' is watched but no task of "
-                             f"{skill.path} controls it")
+            raise problem(param, f"coordinate '{missing[0]}' is watched but no task of "
+                                 f"{skill.path} controls it")
+        arguments["thresholds"] = thresholds
+        return arguments
+
+    def __init__(self, coordinates: list[str] | None = None, errors: list[float] | None = None,
+                 samples: int = 10, event: str | None = None,
+                 thresholds: dict[str, float] | None = None) -> None:
+        super().__init__(event)
+        self.samples = samples
+        self.thresholds: dict[str, float] = dict(thresholds or {})
+        self._count = 0
 
     def start(self, cycle: Cycle) -> None:
         self._count = 0
 
     def check(self, cycle: Cycle) -> str | None:
-        errors = cycle.skill.errors if cycle.skill is not None else {}
+        errors = self.skill.errors
         if all(abs(errors.get(c, float("inf"))) < thr for c, thr in self.thresholds.items()):
             self._count += 1
         else:

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..base import Monitor
+from ...instantiate import natives
+from ..base import Monitor, problem
 
 if TYPE_CHECKING:
     from ...coordination.cycle import Cycle
-    from ...coordination.skill import Skill
+    from ...coordination.skill import SkillScope
+    from ...model import Parameter
 
 
 class FrameInBoxMonitor(Monitor):
@@ -18,24 +20,29 @@ class FrameInBoxMonitor(Monitor):
     lies within [lower, upper] (metres, per axis) — or, with ``inside`` false,
     once it leaves the box."""
 
-    def __init__(self, frame: str | None = None, reference: str | None = None,
-                 lower: list[float] | None = None, upper: list[float] | None = None,
-                 inside: bool = True, event: str | None = None) -> None:
-        super().__init__(event)
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        arguments = natives(param)
+        frame, reference = arguments.get("frame"), arguments.get("reference")
+        lower, upper = arguments.get("lower"), arguments.get("upper")
         if not frame or not reference:
             raise ValueError("frame and reference must be defined")
         if lower is None or upper is None or len(lower) != 3 or len(upper) != 3:
             raise ValueError("lower and upper need three values each (x, y, z)")
+        if any(lo > up for lo, up in zip(lower, upper, strict=True)):
+            raise ValueError("lower must not exceed upper")
+        arguments["inside"] = bool(arguments.get("inside", True))
+        for name in (frame, reference):
+            if name not in skill.frames:
+                raise problem(param, f"unknown frame '{name}'")
+        return arguments
+
+    def __init__(self, frame: str, reference: str, lower: list[float], upper: list[float],
+                 inside: bool = True, event: str | None = None) -> None:
+        super().__init__(event)
         self.frame, self.reference = frame, reference
         self.lower, self.upper = np.asarray(lower, float), np.asarray(upper, float)
-        if np.any(self.lower > self.upper):
-            raise ValueError("lower must not exceed upper")
-        self.inside = bool(inside)
-
-    def bind(self, skill: Skill) -> None:
-        for name in (self.frame, self.reference):
-            if name not in skill.build.tree:
-                raise self.error(f"unknown frame '{name}'")
+        self.inside = inside
 
     def check(self, cycle: Cycle) -> str | None:
         p = cycle.tree.relative(self.reference, self.frame).translation

@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
+from ...coordination.events import GRASP_FAILED
+from ...instantiate import natives
 from ..base import Monitor
 
 if TYPE_CHECKING:
     from ...coordination.cycle import Cycle
+    from ...coordination.skill import SkillScope
+    from ...model import Parameter
 
 
 class GripperMonitor(Monitor):
@@ -16,15 +20,24 @@ class GripperMonitor(Monitor):
     `min_opening`, fingers that stopped closer than that closed on nothing:
     `missed_event` is raised instead (a grasp that missed its part)."""
 
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        arguments = natives(param)
+        arguments["settle"] = float(arguments.get("settle", 0.05))
+        if arguments.get("min_opening") is not None:
+            arguments["min_opening"] = float(arguments["min_opening"])
+        arguments["missed_event"] = arguments.get("missed_event") or GRASP_FAILED
+        return arguments
+
     def __init__(self, settle: float = 0.05, min_opening: float | None = None,
-                 missed_event: str | None = None, event: str | None = None) -> None:
+                 missed_event: str = GRASP_FAILED, event: str | None = None) -> None:
         super().__init__(event)
-        self.settle = float(settle)
-        self.min_opening = None if min_opening is None else float(min_opening)
-        self.missed_event = missed_event or "grasp_failed"
+        self.settle = settle
+        self.min_opening = min_opening
+        self.missed_event = missed_event
 
     def check(self, cycle: Cycle) -> str | None:
-        if cycle.skill_time < self.settle or cycle.robot.gripper_moving():
+        if cycle.time - self.skill.started_at < self.settle or cycle.robot.gripper_moving():
             return None
         if self.min_opening is not None and cycle.state.gripper < self.min_opening:
             return self.missed_event

@@ -2,18 +2,22 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..base import Monitor
+from ...coordination.events import THRESHOLD_REACHED
+from ...instantiate import natives
+from ...kinematics.loop import WRENCH_COMPONENTS
+from ..base import Monitor, problem
 
 if TYPE_CHECKING:
     from ...coordination.cycle import Cycle
-    from ...coordination.skill import Skill
+    from ...coordination.skill import Skill, SkillScope
+    from ...model import Parameter
 
-WRENCH = {"fx": 0, "fy": 1, "fz": 2, "tx": 3, "ty": 4, "tz": 5}
 COMPARISONS = ("greater", "less", "abs_greater", "abs_less")
+MAGNITUDES = ("force", "torque")
 
 
 class ThresholdMonitor(Monitor):
@@ -22,50 +26,57 @@ class ThresholdMonitor(Monitor):
     for |τ|), tared at the start of the run; raises its event after `samples`
     cycles in a row for which the comparison holds."""
 
-    def __init__(self, coordinate: str | None = None, comparison: str = "abs_greater",
-                 threshold: float | None = None, samples: int = 1,
-                 event: str | None = None) -> None:
-        super().__init__(event or "threshold_reached")
-        if comparison not in COMPARISONS:
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        arguments = natives(param)
+        arguments["event"] = arguments.get("event") or THRESHOLD_REACHED
+        if arguments.get("comparison", "abs_greater") not in COMPARISONS:
             raise ValueError(f"comparison must be one of {', '.join(COMPARISONS)}")
-        if threshold is None:
+        if arguments.get("threshold") is None:
             raise ValueError("threshold is undefined")
+        coordinate = arguments.get("coordinate")
         if not coordinate:
             raise ValueError("coordinate is undefined")
+        arguments["threshold"] = float(arguments["threshold"])
+        arguments["samples"] = int(arguments.get("samples", 1))
+        known = set(WRENCH_COMPONENTS) | set(MAGNITUDES)
+        if coordinate in known:
+            if not skill.loops:
+                raise problem(param, f"'{coordinate}' needs a kinematic loop in {skill.path} "
+                                     "to express the wrench at its feature frame")
+        elif coordinate not in skill.coordinates:
+            raise problem(param, f"unknown coordinate '{coordinate}' (the skill measures "
+                                 f"{', '.join(list(skill.coordinates) + sorted(known))})")
+        return arguments
+
+    def __init__(self, coordinate: str, threshold: float, comparison: str = "abs_greater",
+                 samples: int = 1, event: str | None = None) -> None:
+        super().__init__(event or THRESHOLD_REACHED)
         self.coordinate, self.comparison = coordinate, comparison
-        self.threshold, self.samples = float(threshold), int(samples)
+        self.threshold, self.samples = threshold, samples
         self._count = 0
         self._index = -1
 
     def bind(self, skill: Skill) -> None:
-        known = set(WRENCH) | {"force", "torque"}
-        if self.coordinate in known:
-            if not skill.loop_params:
-                raise self.error(f"'{self.coordinate}' needs a kinematic loop in {skill.path} "
-                                 "to express the wrench at its feature frame")
-            return
-        if self.coordinate not in skill.coordinate_names:
-            raise self.error(f"unknown coordinate '{self.coordinate}' (the skill measures "
-                             f"{', '.join(list(skill.coordinate_names) + sorted(known))})")
-        self._index = skill.coordinate_names.index(self.coordinate)
+        super().bind(skill)
+        if self.coordinate in skill.coordinate_names:
+            self._index = skill.coordinate_names.index(self.coordinate)
 
     def start(self, cycle: Cycle) -> None:
         self._count = 0
-        skill = cycle.skill
-        if skill is not None and self.coordinate in skill.coordinate_names:
-            self._index = skill.coordinate_names.index(self.coordinate)
+        if self.coordinate in self.skill.coordinate_names:  # refreshed loops may reorder
+            self._index = self.skill.coordinate_names.index(self.coordinate)
 
     def measured(self, cycle: Cycle) -> float:
-        skill = cycle.skill
-        assert skill is not None
+        skill = self.skill
         c = self.coordinate
-        if c in WRENCH or c in ("force", "torque"):
+        if c in WRENCH_COMPONENTS or c in MAGNITUDES:
             w = skill.wrench if skill.wrench is not None else np.zeros(6)
             if c == "force":
                 return float(np.linalg.norm(w[:3]))
             if c == "torque":
                 return float(np.linalg.norm(w[3:]))
-            return float(w[WRENCH[c]])
+            return float(w[WRENCH_COMPONENTS.index(c)])
         return float(skill.values[self._index])
 
     def check(self, cycle: Cycle) -> str | None:

@@ -2,21 +2,30 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
+from ...instantiate import natives
 from ..base import Script
 
 if TYPE_CHECKING:
     from ...coordination.cycle import Cycle
+    from ...coordination.skill import SkillScope
+    from ...model import Parameter
 
 
 class SetOutputScript(Script):
     """At start, sets the robot's digital output `output` to `value`."""
 
-    def __init__(self, output: str | None = None, value: bool = True) -> None:
-        if not output:
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        arguments = natives(param)
+        if not arguments.get("output"):
             raise ValueError("output is undefined")
-        self.output, self.value = output, bool(value)
+        arguments["value"] = bool(arguments.get("value", True))
+        return arguments
+
+    def __init__(self, output: str, value: bool = True) -> None:
+        self.output, self.value = output, value
 
     def start(self, cycle: Cycle) -> None:
         cycle.robot.set_output(self.output, self.value)

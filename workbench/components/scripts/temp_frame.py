@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from ..base import Script
+from ...instantiate import natives
+from ..base import Script, problem
 
 if TYPE_CHECKING:
     from ...coordination.cycle import Cycle
-    from ...coordination.skill import Skill
+    from ...coordination.skill import SkillScope
+    from ...model import Parameter
 
 
 class TempFrameScript(Script):
@@ -16,21 +18,24 @@ class TempFrameScript(Script):
     (``hold_pose``: the tool's pose, fixed to the robot's base, so the robot keeps
     it); at stop, removes it."""
 
-    def __init__(self, frame: str | None = None, source: str | None = None,
-                 parent: str | None = None) -> None:
-        if not frame or not source or not parent:
+    @classmethod
+    def frames_made(cls, arguments: dict[str, Any]) -> tuple[str, ...]:
+        frame = arguments.get("frame")
+        return (frame,) if frame else ()
+
+    @classmethod
+    def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
+        arguments = natives(param)
+        if not all(arguments.get(k) for k in ("frame", "source", "parent")):
             raise ValueError("frame, source and parent must be defined")
+        for name in (arguments["source"], arguments["parent"]):
+            if name not in skill.frames:
+                raise problem(param, f"unknown frame '{name}'")
+        return arguments
+
+    def __init__(self, frame: str, source: str, parent: str) -> None:
         self.frame, self.source, self.parent = frame, source, parent
         self._made = False
-
-    def frames(self) -> list[str]:
-        return [self.frame]
-
-    def bind(self, skill: Skill) -> None:
-        tree = skill.build.tree
-        for name in (self.source, self.parent):
-            if name not in tree:
-                raise self.error(f"unknown frame '{name}'")
 
     def start(self, cycle: Cycle) -> None:
         if self.frame in cycle.tree:

@@ -22,19 +22,20 @@ desired fz is -10. Against a surface of stiffness k the loop's rate is
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
-from workbench.control.controllers import Controller, non_negative, positive
-from workbench.errors import WorkbenchError
-
-WRENCH_COMPONENT = {"x": 0, "y": 1, "z": 2, "roll": 3, "pitch": 4, "yaw": 5}
-"""Which component of ``[fx, fy, fz, tx, ty, tz]`` pairs with a coordinate."""
+from ...errors import WorkbenchError
+from ...kinematics.loop import PAIRED_COORDINATES
+from .base import Controller, non_negative, positive
 
 
 def wrench_component(coordinate: str) -> int | None:
-    """Index of the wrench component pairing with `coordinate` (``ch.x`` too)."""
-    return WRENCH_COMPONENT.get(coordinate.rsplit(".", 1)[-1])
+    """Index in ``[fx, fy, fz, tx, ty, tz]`` of the component pairing with `coordinate`
+    (``ch.x`` too), or None (`workbench.kinematics.loop.PAIRED_COORDINATES`)."""
+    name = coordinate.rsplit(".", 1)[-1]
+    return PAIRED_COORDINATES.index(name) if name in PAIRED_COORDINATES else None
 
 
 class ForceController(Controller):
@@ -43,19 +44,28 @@ class ForceController(Controller):
     quantity = "force"
     parameters = ("gain", "deadband", "max_velocity")
 
-    def __init__(self, gain: float | None = 0.002, deadband: float | None = 0.0,
-                 max_velocity: float | None = 0.05) -> None:
-        self.gain = non_negative("gain", gain, 0.002)
-        self.deadband = non_negative("deadband", deadband, 0.0)
-        self.max_velocity = positive("max_velocity", max_velocity, 0.05)
+    @classmethod
+    def check(cls, gain: float | None = 0.002, deadband: float | None = 0.0,
+              max_velocity: float | None = 0.05) -> dict[str, Any]:
+        return {"gain": non_negative("gain", gain, 0.002),
+                "deadband": non_negative("deadband", deadband, 0.0),
+                "max_velocity": positive("max_velocity", max_velocity, 0.05)}
 
-    def bind(self, coordinates: Sequence[str], where: str | None = None) -> None:
-        super().bind(coordinates, where)
-        bad = [c for c in self.coordinates if wrench_component(c) is None]
+    @classmethod
+    def check_coordinates(cls, arguments: dict[str, Any], coordinates: Sequence[str],
+                          where: str | None = None) -> None:
+        bad = [c for c in coordinates if wrench_component(c) is None]
         if bad:
             raise WorkbenchError(
                 f"force_controller: coordinate '{bad[0]}' pairs with no wrench component "
                 "(force control pairs x-fx, y-fy, z-fz, roll-tx, pitch-ty, yaw-tz)", where)
+
+    def __init__(self, gain: float | None = 0.002, deadband: float | None = 0.0,
+                 max_velocity: float | None = 0.05) -> None:
+        self.arguments = self.check(gain=gain, deadband=deadband, max_velocity=max_velocity)
+        self.gain = self.arguments["gain"]
+        self.deadband = self.arguments["deadband"]
+        self.max_velocity = self.arguments["max_velocity"]
 
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
         np.abs(error, out=out)

@@ -8,9 +8,11 @@ first-order: ``e(t) = e0 exp(-gain t)`` while unsaturated (sampled at dt:
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
-from workbench.control.controllers import Controller, non_negative, positive
+from .base import Controller, non_negative, positive
 
 
 class PositionController(Controller):
@@ -18,9 +20,16 @@ class PositionController(Controller):
 
     parameters = ("gain", "max_velocity")
 
+    @classmethod
+    def check(cls, gain: float | None = 5.0, max_velocity: float | None = 0.25
+              ) -> dict[str, Any]:
+        return {"gain": non_negative("gain", gain, 5.0),
+                "max_velocity": positive("max_velocity", max_velocity, 0.25)}
+
     def __init__(self, gain: float | None = 5.0, max_velocity: float | None = 0.25) -> None:
-        self.gain = non_negative("gain", gain, 5.0)
-        self.max_velocity = positive("max_velocity", max_velocity, 0.25)
+        self.arguments = self.check(gain=gain, max_velocity=max_velocity)
+        self.gain = self.arguments["gain"]
+        self.max_velocity = self.arguments["max_velocity"]
 
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
         np.multiply(error, self.gain, out=out)

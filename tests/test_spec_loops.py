@@ -1,4 +1,4 @@
-"""Kinematic loops built from the library's skills (workbench.kinematics.from_parameters)."""
+"""Kinematic loops built from the library's skills (workbench.spec.loops)."""
 
 from __future__ import annotations
 
@@ -14,8 +14,8 @@ from workbench.kinematics import (
     KinematicLoop,
     SphericalChain,
 )
-from workbench.kinematics.from_parameters import loop_from_parameters
 from workbench.sim.scene import build_kinematic_model
+from workbench.spec import loop_from_parameters
 
 JOINTS = [f"panda_joint{i}" for i in range(1, 8)]
 
