@@ -331,8 +331,6 @@ class FrameTree:
         jac = np.matmul(rbt, world.reshape(2, 3, n)).reshape(6, n)
         return jac, np.dot(rbt, rt), np.dot(rbt, offset)
 
-    _relative_jacobian = relative_jacobian_and_pose  # old name, until loop.py uses the public one
-
     def _frame(self, name: str) -> Frame:
         try:
             return self._frames[name]
