@@ -131,13 +131,14 @@ def natives(param: Parameter) -> dict[str, Any]:
 
 
 def instantiate(param: Parameter, **context: Any) -> Any:
-    """Build the object a parameter describes.
+    """Build the object a parameter describes, from the parameter alone
+    (``instantiate(lib["force_controller"])``).
 
-    A component class gets the parameter's data as native keyword arguments
-    (``ControlErrorMonitor(coordinates=["z"], errors=[...], samples=10,
-    event="succeeded")``). A container class (a skill, a loop) that needs the
-    parameter tree itself defines ``from_parameter(param, **context)``.
-    Constructor errors are reported at the parameter's file:line.
+    A class that reads its parameter itself defines ``from_parameter(param,
+    **context)`` (controllers do); any other gets the parameter's data as
+    native keyword arguments. Constructor errors are reported at the
+    parameter's file:line. Inside a skill, objects are built from the skill's
+    spec instead (`workbench.spec`), where each is checked against its skill.
     """
     klass = implementation_class(param)
     if klass is None:

@@ -68,7 +68,9 @@ class Runner:
         if isinstance(skill, SkillSpec):
             self.spec = skill
         else:
-            assert robot_param is not None, "a skill parameter needs the robot's parameter"
+            if robot_param is None:
+                raise WorkbenchError(f"{skill.path}: a skill parameter runs with the robot's "
+                                     "parameter (lib['robot'])")
             self.spec = skill_spec(skill, RobotDescription.from_parameter(robot_param), tree)
         self.build = BuildContext(tree, self.spec.robot)
         self.root: Skill = build_skill(self.spec, self.build)

@@ -42,8 +42,8 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
-from workbench.errors import WorkbenchError
-from workbench.kinematics.rpy import rpy_of, rpy_rate_map
+from ..errors import WorkbenchError
+from .rpy import rpy_of, rpy_rate_map
 
 COORDINATE_TYPES = ("object", "feature")
 

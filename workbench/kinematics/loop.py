@@ -81,6 +81,8 @@ class LoopSpec:
     robot_chains: tuple[Chain, ...]
     feature_chains: tuple[Chain, ...]
     coordinates: tuple[str, ...]
+    path: str = ""
+    """The ``kinematic_loop`` parameter's path (for messages)."""
 
 
 def loop_coordinates(tree: FrameTree, robot_chains: Sequence[Chain],

@@ -75,7 +75,7 @@ def loop_spec(param: Parameter, tree: FrameTree) -> LoopSpec:
     name, where = param.id or param.path, param.where
     robot, feature = tuple(built["robot_chains"]), tuple(built["feature_chains"])
     coordinates = loop_coordinates(tree, robot, feature, name=name, where=where)
-    return LoopSpec(name, where, robot, feature, coordinates)
+    return LoopSpec(name, where, robot, feature, coordinates, param.path)
 
 
 def loop_from_parameters(tree: FrameTree, param: Parameter) -> KinematicLoop:
