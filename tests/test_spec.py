@@ -70,3 +70,25 @@ def test_the_pickled_spec_runs_in_a_fresh_process_to_the_same_end(
     assert here.event == "succeeded", here.message
     assert (event, cycles) == (here.event, here.cycles)
     assert events == here.trace.events  # the same skills ended, cycle for cycle
+
+
+def test_an_edit_while_paused_reaches_a_sub_skill_that_starts_later(tmp_path) -> None:
+    def lin(name: str, z: float) -> str:
+        return (f'<clone id="{name}" prototype="lin_motion"><member id="tool">grip_point'
+                '</member><member id="target">component_1</member><member id="offsets">'
+                f'0, 0, {z}, 0, 0, 0</member></clone>')
+    f = tmp_path / "three.xml"
+    f.write_text('<library><clone id="three" prototype="sequence_skill"><member id="skills">'
+                 f'{lin("up", 0.1)}{lin("mid", 0.08)}{lin("last", 0.06)}'
+                 '</member></clone></library>')
+    lib = wb.load(f, library=True, robot="panda")
+    s = Session(lib)
+    s.start("three", breakpoints=["succeeded"])
+    assert s.resume(timeout=10).status == "paused" and s.active == "three/mid"
+    lib["three"].skills["last"].offsets = "0, 0, 0.03, 0, 0, 0"  # not running yet
+    while (result := s.resume(timeout=10)).status == "paused":
+        pass
+    assert result.event == "succeeded"
+    s.tree.update(result.trace.q[-1])
+    assert s.tree.relative("component_1", "grip_point").translation[2] == \
+        pytest.approx(0.03, abs=1.5e-3)
