@@ -3,7 +3,10 @@
 Every command loads the skill library (``skills/``) first — a given file that
 is part of it is not loaded twice — then (``check``, ``show``) the robot's
 descriptor, then the given files. Problems print as ``file:line: error:
-message``, one a line, never a traceback; bad input exits 2.
+message`` (or ``error: message`` naming the flag), one a line, never a
+traceback; bad input exits 2. ``run`` exits 0 only when the skill ended with
+``succeeded``, 1 otherwise, and then prints what raised the event, at the
+file:line of its parameter.
 """
 
 from __future__ import annotations
@@ -13,12 +16,17 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from . import SKILLS, robot_descriptor
 from .errors import Problems, WorkbenchError
 from .model import Library, Parameter
 from .model.values import is_basic
+
+
+def _one_file(file: str) -> None:
+    if Path(file).is_dir():
+        raise WorkbenchError(f"{file} is a folder: run, show and export take one FILE.xml")
 
 
 def _library(files: list[str], robot: str | None) -> Library:
@@ -30,20 +38,33 @@ def _library(files: list[str], robot: str | None) -> Library:
     return lib
 
 
-def _default_skill(lib: Library, file: str) -> str:
+def _default_skill(lib: Library, file: str, runnable: bool) -> str:
     """The file's last top-level skill (or, for export/show, its last parameter)."""
     ids = lib.ids(file)
     if not ids:
-        raise WorkbenchError(f"{file} defines no top-level parameter")
+        raise WorkbenchError(f"{file} defines no top-level parameter; --skill names one "
+                             "from the library")
     skills = [i for i in ids if lib[i].is_a("skill")]
+    if runnable and not skills:
+        raise WorkbenchError(f"{file} defines no top-level skill (only {', '.join(ids)}); "
+                             "--skill names one from the library")
     return (skills or ids)[-1]
 
 
-def _skill(lib: Library, file: str, skill: str | None) -> Parameter:
-    name = skill or _default_skill(lib, file)
+def _skill(lib: Library, file: str, skill: str | None, runnable: bool = False) -> Parameter:
+    """The parameter `--skill` names (default: the file's last skill); for `run`
+    (`runnable`) it must be a skill."""
+    name = skill or _default_skill(lib, file, runnable)
     if name not in lib:
-        raise WorkbenchError(f"unknown skill '{name}'{lib._did_you_mean(name)}", file)
-    return lib[name]
+        raise WorkbenchError(f"--skill: unknown skill '{name}'{lib._did_you_mean(name)}")
+    view = lib[name]
+    if runnable and not view.is_a("skill"):
+        if view.where == "<built-in>":
+            raise WorkbenchError(f"--skill {name}: '{name}' is a built-in primitive, not a "
+                                 "skill")
+        raise WorkbenchError(f"--skill {name}: '{name}' is a {view.prototype}, not a skill",
+                             view.where)
+    return view
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -120,6 +141,7 @@ def _print_tree(node: dict[str, Any], indent: int = 0) -> None:
 
 
 def cmd_show(args: argparse.Namespace) -> int:
+    _one_file(args.file)
     lib = _library([args.file], args.robot)
     view = _skill(lib, args.file, args.skill)
     tree = _tree(view)
@@ -141,6 +163,7 @@ def _errors(node: dict[str, Any]) -> list[str]:
 
 
 def cmd_export(args: argparse.Namespace) -> int:
+    _one_file(args.file)
     lib = _library([args.file], None)
     view = _skill(lib, args.file, args.skill)
     text = lib.export([str(view.id)])
@@ -159,15 +182,24 @@ def _perturb(items: list[str]) -> dict[str, tuple[float, float, float]]:
     out: dict[str, tuple[float, float, float]] = {}
     for item in items:
         body, eq, rest = item.partition("=")
-        try:
-            values = [float(v) for v in rest.split(",")]
-        except ValueError:
-            values = []
-        if not eq or not body or len(values) != 3:
-            raise WorkbenchError(f"--perturb {item}: expected BODY=dx,dy,dz (metres)")
+        body = body.strip()
+        expected = f"--perturb {item}: expected BODY=dx,dy,dz (metres)"
+        if not eq or not body:
+            raise WorkbenchError(expected)
+        texts = rest.split(",")
+        if len(texts) != 3:
+            raise WorkbenchError(f"{expected}, got {len(texts)} values")
+        values: list[float] = []
+        for text in texts:
+            try:
+                values.append(float(text))
+            except ValueError:
+                raise WorkbenchError(f"{expected}: '{text.strip()}' is not a number") from None
         if not all(math.isfinite(v) and abs(v) <= 1.0 for v in values):
             raise WorkbenchError(f"--perturb {item}: displacements must be finite and at "
                                  "most 1 m")
+        if body in out:
+            raise WorkbenchError(f"--perturb {item}: body '{body}' is displaced twice")
         out[body] = (values[0], values[1], values[2])
     return out
 
@@ -187,8 +219,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise WorkbenchError(f"--timeout {args.timeout:g}: must be a positive number of seconds")
     if not 100 <= args.rate <= 1000:
         raise WorkbenchError(f"--rate {args.rate:g}: the control rate must be 100-1000 Hz")
+    _one_file(args.file)
     lib = _library([args.file], args.robot)
-    view = _skill(lib, args.file, args.skill)
+    view = _skill(lib, args.file, args.skill, runnable=True)
     from .session import Session
 
     if args.viz:
@@ -198,16 +231,27 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result.to_json()))
     else:
-        ended = f"ended with '{result.event}'" if result.event else str(result.message)
+        ended = f"ended with '{result.event}'" if result.event else result.status
         print(f"{view.id}: {ended} after {result.sim_time:.3f} s ({result.cycles} cycles, "
               f"{result.realtime_factor:.1f}x real time); peak force "
               f"{result.max_wrench.get('force', 0.0):.1f} N")
-    return 0 if result.event is not None else 1
+    if result.event == "succeeded":
+        return 0
+    # what raised the event, at its parameter's file:line (or where it timed out)
+    print(result.message or f"ended with '{result.event}'", file=sys.stderr)
+    return 1
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its errors on one line like every other problem."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"error: {message} (see {self.prog} --help)\n")
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="workbench", description="The skill workbench")
-    sub = p.add_subparsers(dest="command", required=True)
+    p = _Parser(prog="workbench", description="The skill workbench")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     r = sub.add_parser("run", help="run a skill on the simulated robot")
     r.add_argument("file", metavar="FILE.xml")
     r.add_argument("--skill")

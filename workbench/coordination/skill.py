@@ -90,6 +90,7 @@ class Skill:
         self._cycle: Cycle | None = None
         self.errors: dict[str, float] = {}
         self.children: list[Skill] = []
+        self.raised_by: Any = None  # the monitor behind its latest event (for RunResult.cause)
         self._check()
 
     @classmethod
@@ -211,6 +212,7 @@ class Skill:
             event = m.check(cycle)
             if event is not None:
                 found.append((self, event))
+                self.raised_by = m
                 break
         for child in self.active_children():
             found.extend(child.check(cycle))

@@ -1,4 +1,5 @@
-"""What a run returns: the final event, durations, and a per-cycle trace for plots."""
+"""What a run returns: the final event and what raised it, durations, and a per-cycle
+trace for plots."""
 
 from __future__ import annotations
 
@@ -56,11 +57,60 @@ class Trace:
         return np.array([e.get(coordinate, np.nan) for e in self.errors])
 
 
+@dataclass(frozen=True)
+class Cause:
+    """What raised the event a run ended with.
+
+    ``kind`` says who raised it: a ``monitor`` (its condition held), a
+    ``script``, a ``skill`` (a composite with nothing to run ends at once) or the
+    ``solver`` (no joint velocity satisfied the priority stack). ``detail`` is
+    the fault's text when an exception ended the run (the event is then
+    ``error``), or the solver's status. ``event`` is the event as raised; a
+    statechart's transition may have turned it into another on the way up
+    (``RunResult.event``). ``skill`` is the raising skill's active path
+    (``pick_and_place/grasp``); ``component``, ``path`` and ``where`` name the
+    component (or the skill) and the file:line of its parameter.
+    """
+
+    kind: str
+    event: str
+    skill: str
+    time: float
+    component: str | None = None
+    path: str | None = None
+    where: str | None = None
+    detail: str | None = None
+
+    def describe(self, final: str | None = None) -> str:
+        """``skills/library/scripts.xml:73: grasp_failed raised by monitor 'stopped' of
+        pick_and_place/grasp at 3.11 s``."""
+        place = f"{self.where}: " if self.where else ""
+        if self.kind in ("monitor", "script"):
+            by = f"{self.kind} '{self.component}' of {self.skill}"
+        elif self.kind == "solver":
+            by = f"the solver (tasks of {self.skill})"
+        else:
+            by = self.skill if self.detail else f"{self.skill} (nothing to run)"
+        text = f"{place}{self.event} raised by {by} at {self.time:.2f} s"
+        if self.detail:
+            text += f": {self.detail}"
+        if final is not None and final != self.event:
+            text += f"; the run ended with '{final}'"
+        return text
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": self.kind, "event": self.event, "skill": self.skill,
+                "time": round(self.time, 6), "component": self.component, "path": self.path,
+                "where": self.where, "detail": self.detail}
+
+
 @dataclass
 class RunResult:
     """The outcome of a run. ``event`` is the event the skill ended with; None when
     the run timed out, was paused at a breakpoint, or was stopped (``status``
-    says which: ``ended``, ``timed out``, ``paused``, ``stopped``)."""
+    says which: ``ended``, ``timed out``, ``paused``, ``stopped``). ``cause``
+    says what raised the final event (None unless ended); ``message`` says it in
+    one line (or where the run timed out, paused or stopped)."""
 
     event: str | None
     sim_time: float
@@ -72,6 +122,7 @@ class RunResult:
     max_wrench: dict[str, float] = field(default_factory=dict)
     message: str | None = None
     status: str = "ended"
+    cause: Cause | None = None
 
     @property
     def realtime_factor(self) -> float:
@@ -83,9 +134,15 @@ class RunResult:
         return plot_run(self, coordinates)
 
     def to_json(self) -> dict[str, Any]:
-        """The ``workbench run --json`` object (DESIGN §11)."""
-        return {"event": self.event, "sim_time": round(self.sim_time, 6), "cycles": self.cycles,
-                "frames": self.frames, "bodies": self.bodies, "max_wrench": self.max_wrench}
+        """The ``workbench run --json`` object (DESIGN §11); a run that did not succeed
+        also has ``cause`` (`Cause.to_json`, null for a timeout) and ``message``."""
+        out: dict[str, Any] = {
+            "event": self.event, "sim_time": round(self.sim_time, 6), "cycles": self.cycles,
+            "frames": self.frames, "bodies": self.bodies, "max_wrench": self.max_wrench}
+        if self.event != "succeeded":
+            out["cause"] = self.cause.to_json() if self.cause is not None else None
+            out["message"] = self.message
+        return out
 
     def __repr__(self) -> str:
         ended = f"ended with '{self.event}'" if self.event else self.status

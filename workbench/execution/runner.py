@@ -13,6 +13,8 @@ Each cycle, at the control rate:
 
 The run ends when the root skill ends with an event, or at the timeout.
 The controller sees only what `RobotInterface.read` gives, never the plant.
+What raised the final event (a monitor, the solver, a script's or skill's
+exception) is kept as `RunResult.cause`, with the file:line of its parameter.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from ..errors import WorkbenchError
 from ..kinematics import FrameTree
 from ..model import Parameter
 from ..robot import RobotInterface
-from .result import RunResult, Trace
+from .result import Cause, RunResult, Trace
 
 Observer = Callable[["Runner"], None]
 
@@ -72,6 +74,8 @@ class Runner:
         self.stopped_in: str | None = None
         self.failure: WorkbenchError | None = None
         """What made the run end with ``error`` when a skill failed to start or stop."""
+        self.cause: Cause | None = None
+        """What raised the event the run ended with."""
         self.last_result: Any = None
         self.wall = 0.0
         self.timing = dict.fromkeys(("robot", "evaluate", "coordination", "solve"), 0.0)
@@ -115,7 +119,8 @@ class Runner:
         try:
             self.root.step(cycle)
             t2 = clock()
-            found = [(skill, event, skill.starts) for skill, event in self.root.check(cycle)]
+            found = [(skill, event, skill.starts, skill.raised_by)
+                     for skill, event in self.root.check(cycle)]
         except Exception as err:  # noqa: BLE001 - a monitor's or script's bug
             self._fail(err)
             self.robot.wait_cycle()
@@ -135,7 +140,7 @@ class Runner:
         if not result.ok:
             qdot = self._zero
             culprit = order[0][0] if order else self.root
-            found = [(culprit, "error", culprit.starts)]  # before any other event
+            found = [(culprit, "error", culprit.starts, result)]  # before any other event
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
         self.last_result = result
@@ -145,7 +150,7 @@ class Runner:
                 errors.update(task.errors)
             self.trace.append(self.time, self._path, state.q, qdot, cycle.wrench, errors,
                               result)
-        for source, event, starts in found:  # run-to-completion, one after another
+        for source, event, starts, origin in found:  # run-to-completion, one after another
             if self.done or not _still_running(source, starts):
                 continue
             self.trace.events.append((self.time, source.path, event))
@@ -156,6 +161,7 @@ class Runner:
                 final = None
             self._order = None
             if final is not None:
+                self.cause = self._cause_of(source, event, origin)
                 self.root.stop(cycle)
                 self.robot.command(self._zero)
                 self.event = final
@@ -187,12 +193,51 @@ class Runner:
             return SolveResult(self._zero.copy(), False, "mink.solve_ik returned NaN")
         return SolveResult(qdot, True, "optimal (weighted)")
 
+    def _cause_of(self, source: Skill, event: str, origin: Any) -> Cause:
+        """The cause of `event` raised by `source`: its monitor, the solve that failed
+        (`origin`), or, with neither, the skill itself (a composite with nothing to run)."""
+        skill = _label_path(source)
+        if origin is None:
+            return Cause("skill", event, skill, self.time, source.label, source.path,
+                         source.param.where)
+        param = getattr(origin, "param", None)
+        if param is None:  # a SolveResult
+            return Cause("solver", event, skill, self.time, None, source.path,
+                         source.param.where, str(origin.status))
+        return Cause("monitor", event, skill, self.time, param.id or param.prototype,
+                     param.path, param.where)
+
+    def _fault_cause(self, err: Exception) -> Cause:
+        """The cause of a run ended by an exception: the innermost script, monitor or
+        skill of this tree in the traceback (else the skill being served)."""
+        kinds: dict[int, tuple[str, Skill, Any]] = {}
+        for skill in self.root.walk():
+            kinds[id(skill)] = ("skill", skill, skill)
+            kinds.update((id(m), ("monitor", skill, m)) for m in skill.monitors)
+            kinds.update((id(s), ("script", skill, s)) for s in skill.scripts)
+        found: tuple[str, Skill, Any] | None = None
+        tb = err.__traceback__
+        while tb is not None:  # outermost first: the last match is the innermost
+            found = kinds.get(id(tb.tb_frame.f_locals.get("self")), found)
+            tb = tb.tb_next
+        served = self.cycle.skill if self.cycle is not None else None
+        kind, skill, obj = found or ("skill", served or self.root, served or self.root)
+        param = obj.param
+        if isinstance(err, WorkbenchError):
+            detail = err.message if err.where in (None, param.where) else str(err)
+        else:
+            detail = f"{type(err).__name__}: {err}"
+        name = skill.label if kind == "skill" else param.id or param.prototype
+        return Cause(kind, "error", _label_path(skill), self.time, name, param.path,
+                     param.where, detail)
+
     def _fail(self, err: Exception) -> None:
         """A skill's start, step or stop raised mid-run: command zero velocity, stop
         everything that runs (each script still cleans up), end the run with ``error``."""
         cycle = self.cycle
         assert cycle is not None
         self.robot.command(self._zero)
+        self.cause = self._fault_cause(err)
         if not isinstance(err, WorkbenchError):
             err = WorkbenchError(f"{type(err).__name__}: {err}")
         self.failure = err
@@ -249,7 +294,7 @@ class Runner:
             frames = {k: _pose(v) for k, v in truth().items()}
             bodies = {k: _pose(v) for k, v in self.robot.truth_bodies().items()}  # type: ignore[attr-defined]
             max_wrench = dict(self.robot.max_wrench)  # type: ignore[attr-defined]
-        message = str(self.failure) if self.failure is not None else None
+        message = self.cause.describe(self.event) if self.cause is not None else None
         status = "ended"
         if self.stopped_in is not None:
             status, message = "stopped", f"stopped after {self.time:.3f} s in {self.stopped_in}"
@@ -260,7 +305,8 @@ class Runner:
             status = "timed out"
             message = f"timed out after {self.time:.3f} s in {self.root.active_path()}"
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
-                         bodies, max_wrench, message, status)
+                         bodies, max_wrench, message, status,
+                         self.cause if status == "ended" else None)
 
 
 def _still_running(skill: Skill, starts: int) -> bool:
@@ -273,6 +319,16 @@ def _still_running(skill: Skill, starts: int) -> bool:
             return False
         s = s.parent
     return True
+
+
+def _label_path(skill: Skill) -> str:
+    """``pick_and_place/grasp``: the labels from the root down to `skill`."""
+    labels: list[str] = []
+    s: Skill | None = skill
+    while s is not None:
+        labels.append(s.label)
+        s = s.parent
+    return "/".join(reversed(labels))
 
 
 def _pose(value: Any) -> dict[str, list[float]]:
