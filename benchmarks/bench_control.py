@@ -8,13 +8,17 @@ A 3-level concurrency on the panda in the tabletop scene, as the paper's
 ``Stack.solve(levels, dt, q=q, wrench=w)``: frame-tree update, three loop
 evaluations, the wrench at the feature frame, the controllers, one
 hierarchical QP, and the per-level report kept for reading later (as the
-execution loop runs it; the eager report is timed too). 10,000 cycles, each timed, at
-configurations of a trajectory the stack itself commands (plus noise).
+execution loop runs it; the eager report is timed too). The stack is built as
+the execution loop builds it: the descriptor's position, velocity and
+acceleration limits (each cycle's q̇ within a·dt of the last one applied).
+10,000 cycles, each timed, at configurations of a trajectory the stack itself
+commands, read with noise (1 mrad, not accumulated: the trajectory is the
+commanded one, which stays within the limits).
 
 Baselines in the same run: the sequential cascade on the same levels, and one
 ``mink.solve_ik`` call with the same (already updated) tasks weighted
 (`workbench.control.weighted`; limits: mink's ConfigurationLimit and
-VelocityLimit; solver daqp).
+VelocityLimit, no acceleration limit; solver daqp).
 
 Prints human-readable figures, then as its last line one JSON object with
 ``cycle_median_us``, ``cycle_p99_us``, ``ratio_vs_mink``.
@@ -27,6 +31,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import mink
 import numpy as np
 
 import workbench as wb
@@ -98,8 +103,11 @@ def setup() -> tuple[Stack, list[list[Task]], np.ndarray]:
             loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
             param = skill[task_path[0]][task_path[1]]
             levels.append([Task.from_parameter(param, skill=skill, loop=loop)])
-        # as the execution loop runs it: the priority report kept lazily, per cycle
-        return Stack.from_robot(lib["robot"], tree, report="lazy"), levels, home
+        # as the execution loop builds it (Runner): acceleration limits, the priority
+        # report kept lazily, per cycle
+        stack = Stack.from_robot(lib["robot"], tree, report="lazy", acceleration=True)
+        assert stack.acceleration_limit is not None
+        return stack, levels, home
 
 
 def percentiles(samples: list[float]) -> tuple[float, float]:
@@ -118,15 +126,18 @@ def main() -> None:
     mink_times: list[float] = []
     sacrificed = 0
     failures = 0
+    mink_failures = 0
     statuses: dict[str, int] = {}
     clock = time.perf_counter
     for i in range(CYCLES + 200):
         wrench[:] = rng.normal(0.0, 1.0, 6)
         wrench[2] -= 4.0
         q_now = q + rng.normal(0.0, 1e-3, 7)
+        applied = stack.previous.copy()   # the last q̇ applied: each method starts from it
         for method in ("sequential", "eager", "hierarchical"):  # the default last: applied
             stack.solver.method = "sequential" if method == "sequential" else "hierarchical"
             stack.report = True if method == "eager" else "lazy"
+            stack.previous[:] = applied
             t0 = clock()
             result = stack.solve(levels, DT, q=q_now, wrench=wrench)
             t1 = clock()
@@ -134,7 +145,10 @@ def main() -> None:
                 ours[method].append(t1 - t0)
         # the tasks are updated at q_now: the weighted solve of the same cycle
         t0 = clock()
-        weighted.solve(tasks, DT)
+        try:
+            weighted.solve(tasks, DT)
+        except mink.NoSolutionFound:   # mink's limits are infeasible past a joint limit
+            mink_failures += i >= 200
         t1 = clock()
         if i >= 200:
             mink_times.append(t1 - t0)
@@ -142,19 +156,20 @@ def main() -> None:
             if not result.ok:
                 failures += 1
                 statuses[result.status] = statuses.get(result.status, 0) + 1
-        q = q_now + result.qdot * DT
+        q = q + result.qdot * DT   # the commanded trajectory; the noise is the reading's
     hier_med, hier_p99 = percentiles(ours["hierarchical"])
     seq_med, seq_p99 = percentiles(ours["sequential"])
     eager_med, eager_p99 = percentiles(ours["eager"])
     mink_med, mink_p99 = percentiles(mink_times)
-    print(f"control cycle, panda, 3 levels (force z, velocity x, hold 6), {CYCLES} cycles")
+    print(f"control cycle, panda, 3 levels (force z, velocity x, hold 6), acceleration-limited, "
+          f"{CYCLES} cycles")
     print(f"  hierarchical (DAQP break_points): median {hier_med:7.1f} us, p99 {hier_p99:7.1f} us")
     print(f"  same, report computed eagerly:    median {eager_med:7.1f} us, "
           f"p99 {eager_p99:7.1f} us")
     print(f"  sequential (cascade of QPs):      median {seq_med:7.1f} us, p99 {seq_p99:7.1f} us")
     print(f"  mink.solve_ik, weighted (alone):  median {mink_med:7.1f} us, p99 {mink_p99:7.1f} us")
     print(f"  ratio full cycle / mink solve_ik: {hier_med / mink_med:.2f}")
-    print(f"  failed solves (hierarchical): {failures} {statuses}; "
+    print(f"  failed solves (hierarchical): {failures} {statuses}, mink: {mink_failures}; "
           f"sacrificed levels: {sacrificed / CYCLES:.2f} per cycle")
     print(json.dumps({"cycle_median_us": round(hier_med, 1), "cycle_p99_us": round(hier_p99, 1),
                       "ratio_vs_mink": round(hier_med / mink_med, 3),

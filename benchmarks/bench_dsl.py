@@ -2,8 +2,18 @@
 
 Prints human-readable figures, ratios against a baseline measured in the same
 run (lxml parsing the same bytes: the floor any DSL reader pays), and, last,
-one JSON line: ``library_ms``, ``synthetic_1000_ms``, ``deep_lookup_us``.
-Goals on a 2-core machine: 50 ms, 1 s, 20 µs.
+one JSON line:
+
+- ``library_ms``: ``skills/`` and the panda descriptor loaded and every
+  reference resolved (strict check);
+- ``synthetic_1000_ms``: 1,000 synthetic skills (chains 20 deep) loaded and
+  resolved on top of an already-loaded ``skills/core`` (the core's own load is
+  not counted; the baseline parses the synthetic file alone);
+- ``deep_lookup_us``: a value at depth 20 resolved after an edit invalidated
+  every cache (the real resolution, the whole prototype chain walked);
+- ``deep_lookup_cached_us``: the same lookup again, unchanged library (a cache hit).
+
+Goals on a 2-core machine: 50 ms, 1 s, 20 µs (``deep_lookup_us``).
 """
 
 from __future__ import annotations
@@ -17,6 +27,7 @@ from pathlib import Path
 from lxml import etree
 
 import workbench as wb
+from workbench.model.validate import check_references
 
 
 def best_of(n: int, fn) -> float:  # noqa: ANN001
@@ -38,6 +49,18 @@ def load_and_resolve(*paths: Path) -> wb.Library:
     problems = lib.check(strict=True)
     assert not problems, problems[:3]
     return lib
+
+
+def load_on_core(path: Path) -> float:
+    """Seconds to load `path` onto a library already holding ``skills/core`` and
+    resolve every reference of the parameters it defines."""
+    lib = wb.Library().load(wb.CORE)   # not timed
+    t0 = time.perf_counter()
+    lib.load(path)
+    problems = check_references(lib, lib.ids(path))
+    elapsed = time.perf_counter() - t0
+    assert not problems, problems[:3]
+    return elapsed
 
 
 def synthetic(folder: Path, skills: int = 1000, depth: int = 20) -> Path:
@@ -71,13 +94,11 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory() as tmp:
         path = synthetic(Path(tmp))
-        core = sorted(wb.CORE.rglob("*.xml"))
         base_syn = best_of(3, lambda: parse_only([path]))
-        syn_s = best_of(3, lambda: load_and_resolve(wb.CORE, path))
-        print(f"synthetic 1,000 skills, chains 20 deep: load + strict resolve "
-              f"{syn_s * 1e3:.0f} ms; lxml parse alone {base_syn * 1e3:.1f} ms "
+        syn_s = min(load_on_core(path) for _ in range(3))
+        print(f"synthetic 1,000 skills, chains 20 deep, onto a loaded skills/core: load + "
+              f"strict resolve {syn_s * 1e3:.0f} ms; lxml parse alone {base_syn * 1e3:.1f} ms "
               f"(ratio {syn_s / base_syn:.1f})")
-        del core
         lib = wb.Library().load(wb.CORE, path)
 
     deepest = lib["c0_19"]
@@ -103,13 +124,13 @@ def main() -> None:
     warm_us = statistics.median(warm) * 1e6
     cold_us = statistics.median(cold) * 1e6
     base_us = statistics.median(dict_base) * 1e6
-    print(f"value lookup at depth 20: {warm_us:.2f} µs cached, {cold_us:.1f} µs after an edit "
-          f"invalidated the caches; a nested dict lookup {base_us:.3f} µs "
-          f"(ratio {warm_us / base_us:.0f})")
+    print(f"value lookup at depth 20: {cold_us:.1f} µs after an edit invalidated the caches, "
+          f"{warm_us:.2f} µs cached; a nested dict lookup {base_us:.3f} µs "
+          f"(ratio cached / dict {warm_us / base_us:.0f})")
     print(json.dumps({"library_ms": round(lib_s * 1e3, 2),
                       "synthetic_1000_ms": round(syn_s * 1e3, 1),
-                      "deep_lookup_us": round(warm_us, 2),
-                      "deep_lookup_after_edit_us": round(cold_us, 2)}))
+                      "deep_lookup_us": round(cold_us, 2),
+                      "deep_lookup_cached_us": round(warm_us, 2)}))
 
 
 if __name__ == "__main__":

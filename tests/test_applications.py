@@ -71,7 +71,7 @@ def test_screwdriving_drives_the_three_screws_and_stores_the_screwdriver(
     assert result.event == "succeeded", result.message
     driver = next(p for p in s.robot.peripherals if hasattr(p, "tightened"))
     assert driver.tightened == ["screw_1", "screw_2", "screw_3"]
-    assert lib["screwdriving"]["screws"].value == ["screw_1", "screw_2", "screw_3"]
+    assert driver.tightened == lib["screwdriving"]["screws"].value   # what it documents
     rel = pose(result.frames["screwdriver_fixture"]).inverse() * pose(result.bodies["screwdriver"])
     assert np.linalg.norm(rel.translation) < 0.003
     assert s.robot.held is None

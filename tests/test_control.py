@@ -105,13 +105,19 @@ def tracking(library, tree, name, **edits):
 
 
 def test_listing_3s_task_gets_a_position_controller_per_group(library, tree):
-    task, _ = tracking(library, tree, "t_groups", axes="z, yaw", offsets="0.1, 0")
+    task, loop = tracking(library, tree, "t_groups", axes="z, yaw", offsets="0.1, 0")
     assert task.coordinates == ("z", "yaw")
     assert task.desired.tolist() == [0.1, 0.0]
-    [(rows_z, ctrl_z), (rows_yaw, ctrl_yaw)] = task._groups
-    assert (rows_z, rows_yaw) == (slice(0, 1), slice(1, 2))
-    assert (ctrl_z.gain, ctrl_z.max_velocity) == (5.0, 0.25)
-    assert ctrl_yaw.max_velocity == 1.0
+    state = loop.evaluate()
+    z, yaw = state.values[2], state.values[5]
+    # near the goal both groups ask 5x the error ...
+    task.set_desired([z + 0.01, yaw + 0.1])
+    task.update(state, 0.004)
+    assert task.velocity == pytest.approx([0.05, 0.5])
+    # ... far from it, each group is bounded by its own limit: 0.25 m/s, 1 rad/s
+    task.set_desired([z + 1.0, yaw - 1.0])
+    task.update(state, 0.004)
+    assert task.velocity == pytest.approx([0.25, -1.0])
 
 
 def test_undefined_axes_mean_all_six_and_errors_are_desired_minus_actual(library, tree):
@@ -190,7 +196,11 @@ def test_controllers_are_instantiated_from_their_prototypes(library):
     assert isinstance(instantiate(library["velocity_feedforward_controller"]),
                       VelocityFeedforwardController)
     force = instantiate(library["force_controller"])
-    assert isinstance(force, ForceController) and force.gain == 0.002
+    assert isinstance(force, ForceController)
+    # the prototype's defaults in effect: 1 N off asks 2 mm/s, no deadband, at most 5 cm/s
+    out = np.empty(3)
+    force.velocity(np.array([1.0, -0.01, 100.0]), 0.004, out)
+    assert out == pytest.approx([0.002, -0.00002, 0.05])
 
 
 def test_joint_task_holds_a_posture(library, tree):

@@ -107,7 +107,20 @@ def test_bad_input_names_file_line_and_leaves_library_unchanged(
     else:
         assert f"{case}.xml:" in out
     assert _snapshot(lib) == before
-    assert all("Traceback" not in p for p in out.splitlines())
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_workbench_check_reports_bad_input_at_its_line_without_a_traceback(
+        case: str, tmp_path: Path) -> None:
+    text, line, message = CASES[case]
+    good, bad = tmp_path / "good.xml", tmp_path / f"{case}.xml"
+    good.write_text(GOOD)   # as the library the Python test above loads onto
+    bad.write_text(text)
+    proc = subprocess.run([sys.executable, "-m", "workbench", "check", str(good), str(bad)],
+                          capture_output=True, text=True, timeout=120)
+    assert "Traceback" not in proc.stderr + proc.stdout, proc.stderr
+    assert proc.returncode == 2 and message in proc.stderr
+    assert f"{case}.xml:{line if line is not None else ''}" in proc.stderr
 
 
 def test_entities_are_never_expanded(tmp_path: Path) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +28,14 @@ def pose(p: dict[str, list[float]] | tuple[np.ndarray, np.ndarray]) -> pin.SE3:
 
 def relative(frames: dict, base: str, tip: str) -> pin.SE3:
     return pose(frames[base]).inverse() * pose(frames[tip])
+
+
+@pytest.fixture
+def helpers_allowed() -> Iterator[None]:
+    """tests.helpers' components allowed for one test only (the allowlist is global)."""
+    with wb.instantiate.allowing_package("tests.helpers"):
+        yield
+    assert "tests.helpers" not in wb.instantiate.allowed_packages()
 
 
 @pytest.fixture(params=["panda", "ur5e"])
@@ -134,9 +143,8 @@ def test_concurrency_ends_with_the_first_event_inside() -> None:
     assert result.sim_time == pytest.approx(0.1, abs=0.01)
 
 
-def test_a_failing_solver_ends_with_error_and_stops_the_robot_that_cycle(
-        tmp_path: Path) -> None:
-    wb.instantiate.allow_package("tests.helpers")
+@pytest.mark.usefixtures("helpers_allowed")
+def test_a_failing_solver_ends_with_error_and_stops_the_robot_that_cycle(tmp_path: Path) -> None:
     f = tmp_path / "broken.xml"
     f.write_text("""<library>
   <type id="nan_controller" prototype="position_controller">
@@ -193,6 +201,33 @@ def test_an_implementation_outside_the_allowed_packages_is_refused(tmp_path: Pat
         Session(lib).run("evil", timeout=1)
     assert "evil.xml:6: error: implementation 'os.system'" in str(err.value)
     assert "outside the allowed packages" in str(err.value)
+
+
+def test_a_package_allowed_for_a_block_or_until_disallowed_is_refused_after(
+        tmp_path: Path) -> None:
+    f = tmp_path / "gizmo.xml"
+    f.write_text("""<library>
+  <clone id="gizmo_script" prototype="script">
+    <meta><member id="implementation"><clone prototype="python">
+      <member id="module">tests.helpers.broken</member>
+      <member id="class">FailingScript</member>
+    </clone></member></meta>
+  </clone>
+</library>""")
+    gizmo = load("panda", f)["gizmo_script"]
+    with wb.instantiate.allowing_package("tests.helpers"):
+        assert wb.instantiate.implementation_class(gizmo).__name__ == "FailingScript"
+    with pytest.raises(wb.WorkbenchError, match="outside the allowed packages"):
+        wb.instantiate.implementation_class(gizmo)
+    wb.instantiate.allow_package("tests.helpers")
+    try:
+        assert wb.instantiate.implementation_class(gizmo).__name__ == "FailingScript"
+    finally:
+        wb.instantiate.disallow_package("tests.helpers")
+    with pytest.raises(wb.WorkbenchError, match="gizmo.xml:4: error: .*outside the allowed"):
+        wb.instantiate.implementation_class(gizmo)
+    with pytest.raises(wb.WorkbenchError, match="cannot be disallowed"):
+        wb.instantiate.disallow_package("workbench")
 
 
 def test_the_paper_module_name_maps_onto_the_component_library() -> None:
@@ -301,8 +336,8 @@ def test_a_bad_override_names_the_callers_line() -> None:
     assert "'abc' is not a float" in str(err.value)
 
 
+@pytest.mark.usefixtures("helpers_allowed")
 def test_a_skill_failing_to_start_mid_run_stops_everything_cleanly(tmp_path: Path) -> None:
-    wb.instantiate.allow_package("tests.helpers")
     f = tmp_path / "gizmo.xml"
     f.write_text("""<library>
   <type id="gizmo_script" prototype="script">

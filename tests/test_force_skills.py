@@ -172,8 +172,16 @@ def test_slide_moves_along_x_keeping_the_contact_force(lib: wb.Library) -> None:
     w = np.asarray(result.trace.wrench)
     sliding = np.array(["along" in p for p in result.trace.path])
     late = sliding & (t > t[sliding][0] + 1.0)
-    # on average 5 N (the contact chatters, see the xfail below)
-    assert np.abs(w[late, 2]).mean() == pytest.approx(5.0, rel=0.15)
+    fz = np.abs(w[late, 2])
+    # the contact chatters (see the xfail below): per cycle |fz| swings 0..20 N,
+    # so "keeping" is judged over a quarter second and by how long it is lost
+    assert fz.mean() == pytest.approx(5.0, rel=0.15)
+    window = round(0.25 / (t[1] - t[0]))
+    quarter_means = np.convolve(fz, np.ones(window) / window, mode="valid")
+    assert 2.5 < quarter_means.min() and quarter_means.max() < 8.0, (
+        f"|fz| over 0.25 s ranges {quarter_means.min():.2f}-{quarter_means.max():.2f} N")
+    lost = np.diff(np.flatnonzero(np.r_[True, fz > 1.0, True])).max() - 1   # cycles
+    assert lost * (t[1] - t[0]) < 0.2, f"contact lost for {lost} cycles at a stretch"
     rel = pose(result.frames["component_2"]).inverse() * pose(result.frames["grip_point"])
     assert rel.translation[0] == pytest.approx(0.03, abs=0.005)   # 3 s at 10 mm/s
     assert abs(rel.translation[1]) < 0.002

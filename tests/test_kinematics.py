@@ -271,9 +271,24 @@ def test_unknown_frame_names_raise_with_close_matches(rig):
 
 
 def test_a_body_is_also_reached_with_the_body_prefix(rig):
-    # a taught-frame site may share its name with a workpiece body: the name means the site
     assert rig.tree.pose(f"body:{rig.base}").isApprox(rig.tree.pose(rig.base), 0.0)
     assert f"body:{rig.base}" not in rig.tree.names()
+
+
+def test_a_name_both_a_site_and_a_body_means_the_site_and_the_prefix_reaches_the_body():
+    from workbench.sim.scene import build_plant
+
+    # the tabletop's taught frame component_1 is a site beside the body component_1;
+    # perturbing the body moves it off the site, so the two poses differ
+    delta = np.array([0.01, -0.005, 0.0])
+    model = build_plant("panda", "tabletop", perturb={"component_1": tuple(delta)})
+    tree = FrameTree(model, ROBOTS["panda"][0])
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    site, body = data.site("component_1"), data.body("component_1")
+    assert np.allclose(body.xpos - site.xpos, delta, atol=1e-12)
+    assert np.allclose(tree.pose("component_1").translation, site.xpos, atol=1e-12)
+    assert np.allclose(tree.pose("body:component_1").translation, body.xpos, atol=1e-12)
 
 
 def test_unknown_arm_joint_raises_with_close_matches(rig):

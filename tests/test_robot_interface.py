@@ -343,6 +343,15 @@ def test_perturb_moves_the_body_not_the_taught_frame():
         MujocoRobot("panda", "tabletop", perturb={"nope": (0, 0, 0)})
 
 
+def test_truth_pose_of_a_name_both_a_site_and_a_body_is_the_site():
+    # component_1 is the taught frame (site) and the workpiece (body); perturbed apart
+    delta = np.array([0.01, -0.005, 0.0])
+    robot = MujocoRobot("panda", "tabletop", perturb={"component_1": tuple(delta)})
+    site, body = robot.truth_frames()["component_1"], robot.truth_bodies()["component_1"]
+    assert np.allclose(body[0] - site[0], delta, atol=1e-12)
+    assert np.allclose(robot.truth_pose("component_1")[0], site[0], atol=1e-12)
+
+
 def test_realtime_pacing():
     robot = MujocoRobot(realtime=True)
     start = time.perf_counter()
@@ -360,5 +369,7 @@ def test_headless_run_is_faster_than_real_time():
         robot.wait_cycle()
     wall = time.perf_counter() - start
     assert robot.sim_time == pytest.approx(10.0)
-    print(f"\n10 s simulated at 250 Hz in {wall:.2f} s wall: {10.0 / wall:.0f}x real time, "
-          f"{wall / 2500 * 1e6:.0f} us per cycle")
+    # generous: the plant runs ~15-90x real time here; twice real time still
+    # fails if a command or cycle waited as much as 2 ms (a 4 ms sleep gives 1x)
+    assert wall < 0.5 * robot.sim_time, (
+        f"10 s simulated took {wall:.2f} s wall ({robot.sim_time / wall:.1f}x real time)")

@@ -5,7 +5,8 @@ workbench uses the ``python`` entry: the class ``class`` in module ``module``.
 Only classes in allowed packages may be named — the project's component
 library (``workbench``; the paper's ``component_library.*`` is its alias for
 ``workbench.components.*``) and packages a user allows explicitly with
-`allow_package`. Anything else (``os``, ``subprocess``, a user module not
+`allow_package` (undone with `disallow_package`, or for a block with
+`allowing_package`). Anything else (``os``, ``subprocess``, a user module not
 allowed) is refused with a `WorkbenchError` at the implementation's
 file:line, before anything is imported.
 """
@@ -13,6 +14,8 @@ file:line, before anything is imported.
 from __future__ import annotations
 
 import importlib
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from .errors import WorkbenchError
@@ -28,9 +31,44 @@ def allow_package(name: str) -> None:
 
     >>> wb.instantiate.allow_package("my_company.monitors")   # doctest: +SKIP
     """
-    if not name or not all(part.isidentifier() for part in name.split(".")):
-        raise WorkbenchError(f"'{name}' is not a package name")
+    _check_name(name)
     _ALLOWED.add(name)
+
+
+def disallow_package(name: str) -> None:
+    """Refuse implementations from package `name` again (allowed with `allow_package`).
+
+    The component library (``workbench``) cannot be disallowed; a package not
+    allowed is left as it is.
+    """
+    _check_name(name)
+    if name == "workbench":
+        raise WorkbenchError("the component library 'workbench' cannot be disallowed")
+    _ALLOWED.discard(name)
+
+
+@contextmanager
+def allowing_package(name: str) -> Iterator[None]:
+    """Allow package `name` inside a ``with`` block only; a package allowed
+    before the block stays allowed after it.
+
+    >>> with wb.instantiate.allowing_package("my_company.monitors"):   # doctest: +SKIP
+    ...     session.run("my_skill")
+    """
+    _check_name(name)
+    already = name in _ALLOWED
+    _ALLOWED.add(name)
+    try:
+        yield
+    finally:
+        if not already:
+            _ALLOWED.discard(name)
+
+
+def _check_name(name: str) -> None:
+    if not isinstance(name, str) or not name or not all(
+            part.isidentifier() for part in name.split(".")):
+        raise WorkbenchError(f"'{name}' is not a package name")
 
 
 def allowed_packages() -> list[str]:
