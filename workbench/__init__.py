@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import dsl  # noqa: F401  (wb.dsl.reader.display_path in messages)
-from .errors import WorkbenchError
+from .errors import WorkbenchError, caller_place
 from .model import Library, Parameter
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -45,7 +45,8 @@ def robot_descriptor(name: str) -> Path:
     path = ROBOTS / name / "robot.xml"
     if not path.exists():
         known = sorted(p.parent.name for p in ROBOTS.glob("*/robot.xml"))
-        raise WorkbenchError(f"unknown robot '{name}' (known: {', '.join(known) or 'none'})")
+        raise WorkbenchError(f"unknown robot '{name}' (known: {', '.join(known) or 'none'})",
+                             caller_place())
     return path
 
 

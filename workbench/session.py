@@ -23,10 +23,11 @@ from __future__ import annotations
 
 import difflib
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
-from .errors import WorkbenchError
+from .errors import WorkbenchError, caller_place
 from .execution.result import RunResult
 from .execution.runner import Runner
 from .kinematics import FrameTree
@@ -54,20 +55,35 @@ class Session:
                  realtime: bool = False, robot: str | None = None,
                  method: str = "hierarchical", **robot_options: Any) -> None:
         from .robot import MujocoRobot
-        from .sim.scene import build_kinematic_model
+        from .sim.scene import build_kinematic_model, list_scenes
 
+        where = caller_place()
+        if not isinstance(library, Library):
+            raise WorkbenchError(f"Session needs a Library (wb.load(...)), not {library!r}",
+                                 where)
         if "robot" not in library:
             raise WorkbenchError("the library defines no 'robot': load one with "
-                                 f"wb.load(..., robot='{robot or 'panda'}')")
+                                 f"wb.load(..., robot='{robot or 'panda'}')", where)
         self.library = library
         self.robot_param = library["robot"]
         name = str(self.robot_param["name"].value)
         if robot is not None and robot != name:
             raise WorkbenchError(f"the library's robot is '{name}': the robot comes with the "
-                                 f"library, load it with wb.load(..., robot='{robot}')")
+                                 f"library, load it with wb.load(..., robot='{robot}')", where)
+        if scene not in list_scenes():
+            raise WorkbenchError(f"unknown scene '{scene}'{_did_you_mean(scene, list_scenes())}"
+                                 f"; scenes: {', '.join(list_scenes())}", where)
+        if method not in METHODS:
+            raise WorkbenchError(f"solver method '{method}'{_did_you_mean(method, METHODS)}: "
+                                 f"use {', '.join(METHODS)}", where)
         self.scene = scene
-        self.robot = MujocoRobot(name, scene, rate=rate, perturb=perturb, realtime=realtime,
-                                 **robot_options)
+        try:
+            self.robot = MujocoRobot(name, scene, rate=rate, perturb=perturb, realtime=realtime,
+                                     **robot_options)
+        except WorkbenchError as err:  # a bad rate or perturbation: the argument's line
+            if err.where is not None:
+                raise
+            raise WorkbenchError(err.message, where) from None
         self.tree = FrameTree(build_kinematic_model(name, scene),
                               self.robot_param["joints"].value)
         self.method = method
@@ -81,7 +97,7 @@ class Session:
     def run(self, skill: str | Parameter, timeout: float = 30.0,
             overrides: dict[str, Any] | None = None, reset: bool = True) -> RunResult:
         """Run a skill to its end (or the timeout) and return the result."""
-        _check_timeout(timeout)
+        _check_timeout(timeout, caller_place())
         with self.library.temporary(overrides or {}):
             self.start(skill, reset=reset)
             assert self.runner is not None
@@ -94,29 +110,36 @@ class Session:
         from .model.validate import missing_required
 
         param = self.library[skill] if isinstance(skill, str) else skill
+        if not isinstance(param, Parameter):
+            raise WorkbenchError(f"start() takes a skill's name or lib[name], not {skill!r}",
+                                 caller_place())
         if not param.is_a("skill"):
             raise WorkbenchError(f"'{param.path}' is a {param.prototype}, not a skill",
                                  param.where)
         missing = missing_required(param)
         if missing:
             raise WorkbenchError.several(missing)
+        # Built and checked before anything changes (against the frames a reset leaves):
+        # a mistake leaves a paused run as it was.
+        with _without_temporary_frames(self.tree, reset):
+            runner = Runner(param, self.robot_param, self.robot, self.tree, method=self.method)
+            wanted = {breakpoints} if isinstance(breakpoints, str) else set(breakpoints)
+            known = events_of(runner.root)
+            unknown = sorted(wanted - known)
+            if unknown:
+                event = unknown[0]
+                raise WorkbenchError(f"breakpoint '{event}': no skill of {param.path} raises "
+                                     f"it{_did_you_mean(event, known)}; events: "
+                                     f"{', '.join(sorted(known))}", caller_place())
         if self.runner is not None and not self.runner.done:
-            self.runner.stop()
+            self.runner.stop()  # its scripts clean up their frames
         if reset:
             self.robot.reset()
-            for name in list(self.tree.temporary_frames()):
+            for name in reversed(self.tree.temporary_frames()):
                 self.tree.remove_frame(name)
-        self.runner = Runner(param, self.robot_param, self.robot, self.tree,
-                             method=self.method)
+        self.runner = runner
         self.runner.observers.extend(self.observers)
-        self.breakpoints = set(breakpoints)
-        known = events_of(self.runner.root)
-        for event in self.breakpoints:
-            if event not in known:
-                near = difflib.get_close_matches(event, sorted(known), n=1)
-                hint = f" (did you mean '{near[0]}'?)" if near else ""
-                raise WorkbenchError(f"breakpoint '{event}': no skill of {param.path} raises "
-                                     f"it{hint}; events: {', '.join(sorted(known))}")
+        self.breakpoints = wanted
         self.runner.start()
         self.paused_on = None
         self._paused_gen = self.library._gen
@@ -125,6 +148,9 @@ class Session:
     def step(self, cycles: int = 1) -> str | None:
         """Run a number of cycles; returns the final event if the run ended."""
         runner = self._runner()
+        if isinstance(cycles, bool) or not isinstance(cycles, int) or cycles < 1:
+            raise WorkbenchError(f"step({cycles!r}): give a whole number of cycles, 1 or more",
+                                 caller_place())
         if self._edited_since_pause():
             runner.refresh()
         for _ in range(cycles):
@@ -136,8 +162,8 @@ class Session:
 
     def resume(self, timeout: float = 30.0) -> RunResult:
         """Run until the end, a breakpoint event, or `timeout` s of robot time."""
-        _check_timeout(timeout)
         runner = self._runner()
+        _check_timeout(timeout, caller_place())
         seen = len(runner.trace.events)
 
         def hit(r: Runner) -> bool:
@@ -175,7 +201,8 @@ class Session:
 
     def _runner(self) -> Runner:
         if self.runner is None:
-            raise WorkbenchError("no skill started: call start(skill) or run(skill)")
+            raise WorkbenchError("no skill started: call start(skill) or run(skill) first",
+                                 caller_place())
         return self.runner
 
     def __repr__(self) -> str:
@@ -183,9 +210,31 @@ class Session:
         return f"<Session {self.robot_param['name'].value} in {self.scene}: {state}>"
 
 
-def _check_timeout(timeout: float) -> None:
-    if not (isinstance(timeout, int | float) and math.isfinite(timeout) and timeout > 0):
-        raise WorkbenchError(f"timeout {timeout!r}: must be a positive number of seconds")
+METHODS = ("hierarchical", "sequential", "weighted")
+
+
+def _check_timeout(timeout: float, where: str | None) -> None:
+    if not (isinstance(timeout, int | float) and not isinstance(timeout, bool)
+            and math.isfinite(timeout) and timeout > 0):
+        raise WorkbenchError(f"timeout {timeout!r}: must be a positive number of seconds", where)
+
+
+@contextmanager
+def _without_temporary_frames(tree: FrameTree, hide: bool) -> Iterator[None]:
+    """The tree for a moment without its temporary frames (as a reset leaves it),
+    then as it was: a paused run's frames stay for its scripts to clean up."""
+    saved = {n: tree._frames[n] for n in tree.temporary_frames()} if hide else {}
+    for name in reversed(saved):
+        tree.remove_frame(name)
+    try:
+        yield
+    finally:
+        tree._frames.update(saved)  # the same objects in the same order
+
+
+def _did_you_mean(word: str, choices: Iterable[str]) -> str:
+    near = difflib.get_close_matches(str(word), list(choices), n=1)
+    return f" (did you mean '{near[0]}'?)" if near else ""
 
 
 def events_of(root: Any) -> set[str]:

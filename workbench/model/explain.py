@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from ..errors import WorkbenchError
+from ..errors import WorkbenchError, caller_place
 from . import inheritance as inh
 from .node import MEMBER, Node
 
@@ -111,7 +111,8 @@ def diff(view: Parameter) -> list[Change]:
     """The own edits of a top-level parameter, against the values its prototype gives."""
     lib = view._lib
     if view._parent is not None:
-        raise WorkbenchError(f"diff() is for top-level parameters; '{view.path}' is not")
+        raise WorkbenchError(f"diff() is for top-level parameters; '{view.path}' is not",
+                             caller_place())
     node = lib._globals[str(view._key)]
     proto = lib._global_view(node.proto) if node.proto else None
     out: list[Change] = []

@@ -9,25 +9,19 @@ undoable step; an edit that fails changes nothing.
 
 from __future__ import annotations
 
-import contextlib
 import difflib
-import os
-import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 from ..errors import WorkbenchError
+from ..errors import caller_place as _caller
 from . import inheritance as inh
-from .builtin import meta_base, primitives
+from .builtin import BUILTIN_WHERE, meta_base, primitives
 from .node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node
 from .parameter import Parameter, _split_path, coerce_for
 from .values import is_basic
-
-_PACKAGE_DIR = str(Path(__file__).resolve().parents[1])
-# frames of these files are never the user's place (an edit made through `with`)
-_NOT_USER = (_PACKAGE_DIR, contextlib.__file__)
 
 
 class Library:
@@ -62,7 +56,8 @@ class Library:
             return view
         view = self._global_view(name)
         if view is None:
-            raise WorkbenchError(f"unknown parameter '{name}'{self._did_you_mean(name)}")
+            raise WorkbenchError(f"unknown parameter '{name}'{self._did_you_mean(name)}",
+                                 _caller())
         return view
 
     def __setitem__(self, name: str, new: Any) -> None:
@@ -269,17 +264,22 @@ class Library:
         self._bump()
         return True
 
-    def clone(self, new_id: str, prototype: str, **edits: Any) -> Parameter:
+    def clone(self, new_id: str, prototype: str | Parameter, **edits: Any) -> Parameter:
         """Register ``new_id`` as a clone of ``prototype`` with the given edits.
 
         >>> lib.clone("my_lin", "lin_motion", tool="grip_point", axes="z")  # doctest: +SKIP
         """
-        if not new_id.isidentifier():
-            raise WorkbenchError(f"'{new_id}' is not a valid id")
-        if new_id in self._globals:
-            raise WorkbenchError(
-                f"duplicate top-level id '{new_id}' (first defined at "
-                f"{self._globals[new_id].where})", _caller())
+        if isinstance(prototype, Parameter) and prototype._parent is None:
+            prototype = str(prototype._key)  # lib.clone("x", lib["lin_motion"])
+        if not (isinstance(new_id, str) and new_id.isidentifier()):
+            raise WorkbenchError(f"{new_id!r} is not a valid id (a name: letters, digits and "
+                                 "'_', not starting with a digit)", _caller())
+        existing = self._globals.get(new_id)
+        if existing is not None:  # never a silent replacement (DESIGN §3.4)
+            first = ("a built-in primitive" if existing.where == BUILTIN_WHERE
+                     else f"first defined at {existing.where}")
+            raise WorkbenchError(f"duplicate top-level id '{new_id}' ({first}): choose "
+                                 "another id", _caller())
         if prototype not in self._globals:
             raise WorkbenchError(f"unknown prototype '{prototype}'{self._did_you_mean(prototype)}",
                                  _caller())
@@ -293,14 +293,15 @@ class Library:
         return self[new_id]
 
     def _set_value(self, view: Parameter, new: Any) -> None:
+        where = _caller()
+        _refuse_meta(view, where)
         kind = inh.kind_of(view._layers()) or view._kind()
         if kind == "nested":
             self._set_nested(view, new)
             return
         if kind is None or not is_basic(kind):
             raise WorkbenchError(
-                f"'{view.path}' is a {kind} parameter: assign to its members instead")
-        where = _caller()
+                f"'{view.path}' is a {kind} parameter: assign to its members instead", where)
         _refuse_through_reference(view, where)
         if new is None or (isinstance(new, list | tuple) and not new) or (
                 isinstance(new, str) and not new.strip() and kind == "string"):
@@ -372,9 +373,10 @@ class Library:
             v = v._parent
         root = str(v._key)
         node = self._globals[root]
-        if node.tag == PRIMITIVE or node.where == "<built-in>":
-            raise WorkbenchError(f"'{root}' is built in and cannot be edited")
         where = _caller()
+        if node.tag == PRIMITIVE or node.where == BUILTIN_WHERE:
+            raise WorkbenchError(f"'{root}' is built in and cannot be edited: clone it "
+                                 f"(lib.clone('my_{root}', '{root}')) and edit the clone", where)
         for step in reversed(steps):
             parent = step._parent
             assert parent is not None
@@ -415,16 +417,28 @@ class Library:
         chosen = ids if ids is not None else self.ids()
         for i in chosen:
             if i not in self._globals:
-                raise WorkbenchError(f"unknown parameter '{i}'{self._did_you_mean(i)}")
+                raise WorkbenchError(f"unknown parameter '{i}'{self._did_you_mean(i)}",
+                                     _caller())
             if self._globals[i].tag == PRIMITIVE:
-                raise WorkbenchError(f"'{i}' is built in: there is nothing to export")
+                raise WorkbenchError(f"'{i}' is built in: there is nothing to export",
+                                     _caller())
         return library_to_xml([self._globals[i] for i in chosen])
 
     def __repr__(self) -> str:
         return f"<Library: {len(self)} parameters from {len(self._files)} files>"
 
 
-def _refuse_through_reference(view: Parameter, where: str) -> None:
+def _refuse_meta(view: Parameter, where: str | None) -> None:
+    """Meta is read-only from Python (an edit would have no DSL form to export)."""
+    v: Parameter | None = view
+    while v is not None:
+        if v._key == "@meta":
+            raise WorkbenchError(f"{view.path} is meta, which is read-only from Python: edit "
+                                 "<meta> in the DSL", where)
+        v = v._parent
+
+
+def _refuse_through_reference(view: Parameter, where: str | None) -> None:
     """An edit reached through a reference would land in another top-level
     parameter (what the reference stands for): refuse it, saying where to edit."""
     v: Parameter | None = view
@@ -453,34 +467,7 @@ def _expand(paths: tuple[str | Path, ...]) -> list[Path]:
         elif path.exists():
             out.append(path.resolve())
         else:
-            raise WorkbenchError(f"no such file or folder: {path}")
+            raise WorkbenchError(f"no such file or folder: {path}", _caller())
     seen: set[Path] = set()
     return [p for p in out if not (p in seen or seen.add(p))]
 
-
-def _caller() -> str:
-    """file:line of the user code (notebook cell, script) that made an edit."""
-    frame = sys._getframe(1)
-    while frame is not None and frame.f_code.co_filename.startswith(_NOT_USER):
-        frame = frame.f_back  # type: ignore[assignment]
-    if frame is None:
-        return "<python>"
-    name = frame.f_code.co_filename
-    cell = _notebook_cell(name)
-    if cell is not None:
-        return f"{cell}:{frame.f_lineno}"
-    try:
-        name = os.path.relpath(name)
-    except ValueError:
-        pass
-    return f"{name}:{frame.f_lineno}"
-
-
-def _notebook_cell(filename: str) -> str | None:
-    """``In[5]`` for code of an IPython cell (its compiled file name is a temp file)."""
-    ipython = sys.modules.get("IPython")
-    if ipython is None:
-        return None
-    shell = ipython.get_ipython()
-    number = getattr(getattr(shell, "compile", None), "_filename_map", {}).get(filename)
-    return f"In[{number}]" if number is not None else None

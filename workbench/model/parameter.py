@@ -23,6 +23,7 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from ..errors import WorkbenchError
+from ..errors import caller_place as _caller
 from . import inheritance as inh
 from .node import NESTED_SLOT, Node
 from .references import resolve
@@ -74,11 +75,13 @@ class Parameter:
         lib = self._lib
         if self._gen != lib._gen:
             if self._parent is None:
+                if self._key not in lib._globals:  # e.g. its clone() was undone
+                    raise WorkbenchError(f"'{self.path}' no longer exists", _caller())
                 chain = lib._global_chain(str(self._key), None)
             else:
                 chain = self._parent._child_chain(self._key)
                 if chain is None:
-                    raise WorkbenchError(f"'{self.path}' no longer exists")
+                    raise WorkbenchError(f"'{self.path}' no longer exists", _caller())
             object.__setattr__(self, "_chain", chain)
             object.__setattr__(self, "_gen", lib._gen)
             object.__setattr__(self, "_kids", None)
@@ -220,14 +223,16 @@ class Parameter:
     def _no_child(self, key: Key) -> WorkbenchError:
         res = self._resolved()
         kind = res._kind()
+        where = _caller()
         if isinstance(key, int):
-            return WorkbenchError(f"'{self.path}' has no item {key} (it has {len(self)})")
+            return WorkbenchError(f"'{self.path}' has no item {key} (it has {len(self)})", where)
         if kind not in ("dictionary", "list", "nested"):
-            return WorkbenchError(f"'{self.path}' is a {kind} parameter and has no member '{key}'")
+            return WorkbenchError(f"'{self.path}' is a {kind} parameter and has no member '{key}'",
+                                  where)
         names = list(res.keys())
         near = difflib.get_close_matches(str(key), names, n=1)
         hint = f" (did you mean '{near[0]}'?)" if near else ""
-        return WorkbenchError(f"'{self.path}' has no member '{key}'{hint}")
+        return WorkbenchError(f"'{self.path}' has no member '{key}'{hint}", where)
 
     # ---------------------------------------------------------------- public
     @property
@@ -450,7 +455,8 @@ class Parameter:
         >>> my = lib["lin_motion"].clone("my_lin", tool="grip_point", axes="z")  # doctest: +SKIP
         """
         if self._parent is not None:
-            raise WorkbenchError(f"only top-level parameters can be cloned; '{self.path}' is not")
+            raise WorkbenchError(f"only top-level parameters can be cloned; '{self.path}' is not",
+                                 _caller())
         return self._lib.clone(new_id, str(self._key), **edits)
 
     def explain(self, path: str | None = None) -> Explanation:
@@ -467,7 +473,8 @@ class Parameter:
         """The DSL of this top-level parameter: only what it states itself."""
         from ..dsl.writer import node_to_xml
         if self._parent is not None:
-            raise WorkbenchError(f"to_xml() is for top-level parameters; '{self.path}' is not")
+            raise WorkbenchError(f"to_xml() is for top-level parameters; '{self.path}' is not",
+                                 _caller())
         return node_to_xml(self._lib._globals[str(self._key)])
 
 
