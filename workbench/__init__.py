@@ -11,7 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import dsl  # noqa: F401  (wb.dsl.reader.display_path in messages)
-from .errors import WorkbenchError, caller_place
+from .caller import caller_place
+from .errors import WorkbenchError
 from .model import Library, Parameter
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -3,15 +3,10 @@
 Every layer that knows a place (file:line of an element) raises
 `WorkbenchError` with it; the CLI prints `str(err)` and never a traceback. A
 mistake made in a call from Python (an edit, a clone, an unknown name, a
-session's arguments) names the caller's own line (`caller_place`).
+session's arguments) names the caller's own line (`workbench.caller`).
 """
 
 from __future__ import annotations
-
-import contextlib
-import os
-import sys
-from pathlib import Path
 
 
 class WorkbenchError(Exception):
@@ -69,46 +64,3 @@ class Problems:
 
     def __len__(self) -> int:
         return len(self.items)
-
-
-# As code objects name their files (not resolved: a symlinked checkout still matches).
-_PACKAGE = Path(os.path.abspath(__file__)).parent
-# The API a user calls: a call passing through these frames is still the user's
-# (``Session.run(overrides=…)`` edits through ``Library.temporary``; ``wb.load``).
-_API = tuple(str(_PACKAGE / f) for f in (
-    "__init__.py", "errors.py", "session.py", "model/library.py", "model/parameter.py",
-    "model/explain.py")) + (contextlib.__file__,)
-
-
-def caller_place() -> str | None:
-    """file:line (``In[5]:2`` in a notebook) of the user code that called the API.
-
-    None when the package itself made the call (the command line, validation,
-    a running skill's components): its errors carry the DSL's places instead.
-    """
-    frame = sys._getframe(1)
-    while frame is not None and frame.f_code.co_filename in _API:
-        frame = frame.f_back  # type: ignore[assignment]
-    if frame is None:
-        return None
-    name = frame.f_code.co_filename
-    if name.startswith(str(_PACKAGE) + os.sep):
-        return None
-    cell = _notebook_cell(name)
-    if cell is not None:
-        return f"{cell}:{frame.f_lineno}"
-    try:
-        name = os.path.relpath(name)
-    except ValueError:  # another drive (Windows)
-        pass
-    return f"{name}:{frame.f_lineno}"
-
-
-def _notebook_cell(filename: str) -> str | None:
-    """``In[5]`` for code of an IPython cell (its compiled file name is a temp file)."""
-    ipython = sys.modules.get("IPython")
-    if ipython is None:
-        return None
-    shell = ipython.get_ipython()
-    number = getattr(getattr(shell, "compile", None), "_filename_map", {}).get(filename)
-    return f"In[{number}]" if number is not None else None

@@ -27,7 +27,8 @@ from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from .errors import WorkbenchError, caller_place
+from .caller import caller_place
+from .errors import WorkbenchError
 from .execution.result import RunResult
 from .execution.runner import Runner
 from .kinematics import FrameTree

@@ -5,7 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from ..errors import WorkbenchError, caller_place
+from ..caller import caller_place
+from ..errors import WorkbenchError
 from . import inheritance as inh
 from .node import MEMBER, Node
 

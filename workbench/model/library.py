@@ -15,8 +15,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from ..caller import caller_place as _caller
 from ..errors import WorkbenchError
-from ..errors import caller_place as _caller
 from . import inheritance as inh
 from .builtin import BUILTIN_WHERE, meta_base, primitives
 from .node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node

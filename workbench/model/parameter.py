@@ -22,8 +22,8 @@ import difflib
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
+from ..caller import caller_place as _caller
 from ..errors import WorkbenchError
-from ..errors import caller_place as _caller
 from . import inheritance as inh
 from .node import NESTED_SLOT, Node
 from .references import resolve
