@@ -7,7 +7,7 @@ from typing import Any
 
 import workbench as wb
 from tests.conftest import DATA
-from workbench.model.values import is_basic
+from workbench.dsl.values import is_basic
 
 
 def resolved(view: wb.Parameter, out: dict[str, Any]) -> dict[str, Any]:

@@ -19,9 +19,9 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from . import SKILLS, robot_descriptor
+from .dsl.values import is_basic
 from .errors import Problems, WorkbenchError
 from .model import Library, Parameter
-from .model.values import is_basic
 
 
 def _one_file(file: str) -> None:

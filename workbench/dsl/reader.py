@@ -18,7 +18,7 @@ from pathlib import Path
 from lxml import etree
 
 from ..errors import WorkbenchError
-from ..model.node import CLONE, MEMBER, REFERENCE, TYPE, Node
+from .node import CLONE, MEMBER, REFERENCE, TYPE, Node
 from .security import check_no_doctype, hardened_parser
 
 _ID = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from lxml import etree
 
-from ..model.node import MEMBER, Node
-from ..model.values import format_value
+from .node import MEMBER, Node
+from .values import format_value
 
 _INDENT = "  "
 
@@ -17,9 +17,7 @@ _INDENT = "  "
 def _text_of(node: Node) -> str:
     if not node.from_python:
         return str(node.text)
-    kind = node._parsed[0] if node._parsed else None
-    if kind is None:
-        kind = _kind_from_native(node.text)
+    kind = node.python_kind or _kind_from_native(node.text)
     return format_value(kind, node.text)
 
 
@@ -53,12 +51,7 @@ def _element(node: Node) -> etree._Element:
     for e in node.entries:
         el.append(_element(e))
     if node.has_value:
-        text = _text_of(node)
-        if len(el):
-            # a value beside members goes in front of them
-            el.text = text
-        else:
-            el.text = text
+        el.text = _text_of(node)  # beside members, a value goes in front of them
     return el
 
 

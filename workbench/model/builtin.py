@@ -6,8 +6,8 @@ Only these are built in; every other prototype (`monitor`, `skill`, `task`,
 
 from __future__ import annotations
 
-from .node import CLONE, MEMBER, PRIMITIVE, Node
-from .values import ALL_KINDS
+from ..dsl.node import CLONE, MEMBER, PRIMITIVE, Node
+from ..dsl.values import ALL_KINDS
 
 BUILTIN_WHERE = "<built-in>"
 VISIBILITIES = ("required", "basic", "expert", "hidden")

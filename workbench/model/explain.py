@@ -6,9 +6,9 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from ..caller import caller_place
+from ..dsl.node import MEMBER, Node
 from ..errors import WorkbenchError
 from . import inheritance as inh
-from .node import MEMBER, Node
 
 if TYPE_CHECKING:
     from .parameter import Parameter
@@ -83,7 +83,7 @@ def explain(view: Parameter) -> Explanation:
 
 
 def _is_basic(chain: inh.Chain) -> bool:
-    from .values import is_basic
+    from ..dsl.values import is_basic
     kind = inh.kind_of(chain)
     return kind is not None and is_basic(kind)
 

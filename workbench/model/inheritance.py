@@ -26,8 +26,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from ..dsl.node import CLONE, MEMBER, PRIMITIVE, REFERENCE, TYPE, Node
 from ..errors import WorkbenchError
-from .node import CLONE, MEMBER, PRIMITIVE, REFERENCE, TYPE, Node
 
 Chain = tuple[Node, ...]
 GlobalChain = Callable[[str, Node], Chain]

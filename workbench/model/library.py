@@ -16,12 +16,12 @@ from pathlib import Path
 from typing import Any
 
 from ..caller import caller_place as _caller
+from ..dsl.node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node
+from ..dsl.values import is_basic
 from ..errors import WorkbenchError
 from . import inheritance as inh
 from .builtin import BUILTIN_WHERE, meta_base, primitives
-from .node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node
 from .parameter import Parameter, _split_path, coerce_for
-from .values import is_basic
 
 
 class Library:
@@ -314,17 +314,9 @@ class Library:
             raise WorkbenchError(err.message, where) from None
         with self.edit():
             node = self._own_node(view)
-            old = (node.has_value, node.text, node.from_python, node.ref, node._parsed, node.where)
-
-            def do() -> None:
-                node.has_value, node.text, node.from_python, node.ref = True, native, True, None
-                node._parsed, node.where = (kind, native), where
-
-            def undo() -> None:
-                (node.has_value, node.text, node.from_python, node.ref, node._parsed,
-                 node.where) = old
-
-            self._apply(do, undo)
+            old = node.save_value()
+            self._apply(lambda: node.set_native(kind, native, where),
+                        lambda: node.restore_value(old))
 
     def _set_nested(self, view: Parameter, new: Any) -> None:
         """A nested parameter takes a new child: a clone of the prototype given (by

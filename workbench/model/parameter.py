@@ -23,11 +23,11 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from ..caller import caller_place as _caller
+from ..dsl.node import NESTED_SLOT, Node
+from ..dsl.values import ValueError_, coerce, is_basic
 from ..errors import WorkbenchError
 from . import inheritance as inh
-from .node import NESTED_SLOT, Node
 from .references import resolve
-from .values import ValueError_, coerce, is_basic, parse_text
 
 if TYPE_CHECKING:
     from .library import Library
@@ -342,7 +342,7 @@ class Parameter:
         if is_basic(kind):
             for layer in chain:
                 if layer.has_value:
-                    return _parsed(layer, kind)
+                    return layer.native(kind)
             return None
         if kind == "dictionary":
             return {k: self._child(k).value for k in self.keys()}
@@ -507,22 +507,6 @@ class _Unset:
 
 
 _UNSET: Any = _Unset()
-
-
-def _parsed(layer: Node, kind: str) -> Any:
-    cached = layer._parsed
-    if cached is not None and cached[0] == kind:
-        return cached[1]
-    if layer.from_python:
-        value = layer.text
-    else:
-        try:
-            value = parse_text(kind, str(layer.text))
-        except ValueError_ as err:
-            raise WorkbenchError(f"{layer.describe()}: {err} (expected {kind})", layer.where) \
-                from None
-    layer._parsed = (kind, value)
-    return value
 
 
 def _copy(value: Any) -> Any:

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 from ..errors import WorkbenchError
 
 if TYPE_CHECKING:
-    from .node import Node
+    from ..dsl.node import Node
     from .parameter import Parameter
 
 

@@ -13,12 +13,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from ..dsl.node import CLONE, MEMBER, NESTED_SLOT, REFERENCE, TYPE, Node
+from ..dsl.values import is_basic
 from ..errors import Problems, WorkbenchError
 from . import inheritance as inh
-from .node import CLONE, MEMBER, NESTED_SLOT, REFERENCE, TYPE, Node
-from .parameter import Parameter, _parsed
+from .parameter import Parameter
 from .restrictions import violation
-from .values import is_basic
 
 if TYPE_CHECKING:
     from .library import Library
@@ -142,7 +142,7 @@ def _check_value(view: Parameter, node: Node, kind: str | None, report) -> None:
             f"'{str(node.text).strip()[:40]}'", node.where))
         return
     try:
-        value = _parsed(node, kind)
+        value = node.native(kind)
         problem = restriction_problem(view, value)
     except WorkbenchError as err:
         report(err)
