@@ -11,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from . import dsl  # noqa: F401  (wb.dsl.reader.display_path in messages)
+from .caller import caller_place
 from .errors import WorkbenchError
 from .model import Library, Parameter
 
@@ -45,7 +46,8 @@ def robot_descriptor(name: str) -> Path:
     path = ROBOTS / name / "robot.xml"
     if not path.exists():
         known = sorted(p.parent.name for p in ROBOTS.glob("*/robot.xml"))
-        raise WorkbenchError(f"unknown robot '{name}' (known: {', '.join(known) or 'none'})")
+        raise WorkbenchError(f"unknown robot '{name}' (known: {', '.join(known) or 'none'})",
+                             caller_place())
     return path
 
 

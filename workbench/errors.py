@@ -1,7 +1,9 @@
 """The one exception type users see, with the place it concerns.
 
 Every layer that knows a place (file:line of an element) raises
-`WorkbenchError` with it; the CLI prints `str(err)` and never a traceback.
+`WorkbenchError` with it; the CLI prints `str(err)` and never a traceback. A
+mistake made in a call from Python (an edit, a clone, an unknown name, a
+session's arguments) names the caller's own line (`workbench.caller`).
 """
 
 from __future__ import annotations

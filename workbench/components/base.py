@@ -55,7 +55,9 @@ class Component:
 
     path: str = ""
     where: str | None = None
-    """The component's parameter and its file:line (set when it is built)."""
+    name: str = ""
+    """The component's parameter, its file:line and its id (or prototype), set when it is
+    built."""
 
     skill: Skill
 

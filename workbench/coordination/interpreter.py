@@ -40,7 +40,7 @@ the command is sent. The rules, sismic-style:
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from .cycle import Cycle
 from .skill import Skill
@@ -52,11 +52,13 @@ class Raised(NamedTuple):
     skill: Skill
     event: str
     starts: int
+    origin: Any = None
+    """What raised it: the skill's monitor, the failed solve, or None (the skill itself)."""
 
     @classmethod
-    def by(cls, skill: Skill, event: str) -> Raised:
+    def by(cls, skill: Skill, event: str, origin: Any = None) -> Raised:
         """`event`, raised now by `skill` (as it runs now)."""
-        return cls(skill, event, skill.starts)
+        return cls(skill, event, skill.starts, origin)
 
     def stale(self) -> bool:
         """Whether the skill no longer runs as it did when it raised the event (rule 3)."""
@@ -78,9 +80,10 @@ def raised_events(root: Skill, cycle: Cycle) -> list[Raised]:
 
 
 def _collect(skill: Skill, cycle: Cycle, found: list[Raised]) -> None:
+    skill.raised_by = None
     event = skill.raised(cycle)
     if event is not None:
-        found.append(Raised(skill, event, skill.starts))
+        found.append(Raised(skill, event, skill.starts, skill.raised_by))
     for child in skill.active_children():
         _collect(child, cycle, found)
 

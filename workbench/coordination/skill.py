@@ -53,11 +53,13 @@ class ComponentSpec:
     """Temporary frames it makes when its skill starts (scripts)."""
     path: str
     where: str | None
+    name: str
+    """Its id, or its prototype when it has none (as messages name it)."""
 
     def build(self, skill: Skill) -> Any:
         """The component, bound to the skill it serves."""
         component = self.implementation.load()(**self.arguments)
-        component.path, component.where = self.path, self.where
+        component.path, component.where, component.name = self.path, self.where, self.name
         bind = getattr(component, "bind", None)
         if bind is not None:
             bind(skill)
@@ -160,6 +162,8 @@ class Skill:
         self._wrench: np.ndarray | None = None
         self._cycle: Cycle | None = None
         self.errors: dict[str, float] = {}
+        self.raised_by: Any = None
+        """The monitor behind the event `raised` returned last (for `RunResult.cause`)."""
         self._take(spec)
         self.scripts = [s.build(self) for s in spec.scripts]
         self.monitors = [m.build(self) for m in spec.monitors]
@@ -228,6 +232,7 @@ class Skill:
         for m in self.monitors:
             event = m.check(cycle)
             if event is not None:
+                self.raised_by = m
                 return event
         return None
 

@@ -17,6 +17,10 @@ The controller sees only what `RobotInterface.read` gives, never the plant.
 A runner runs a skill's spec (`workbench.spec`): given a skill parameter it
 makes the spec itself (and makes it again in `refresh`, after edits);
 `Runner.from_spec` runs a spec made elsewhere (a worker process).
+
+What raised the final event (a monitor, the solver, a script's or skill's
+exception) is kept as `RunResult.cause`, with the file:line of its parameter
+(`workbench.execution.cause`).
 """
 
 from __future__ import annotations
@@ -43,7 +47,8 @@ from ..kinematics import FrameTree
 from ..model import Parameter
 from ..robot import RobotDescription, RobotInterface
 from ..spec import skill_spec
-from .result import RunResult, Trace
+from .cause import cause_of_event, cause_of_fault
+from .result import Cause, RunResult, Trace
 
 Observer = Callable[["Runner"], None]
 
@@ -96,6 +101,9 @@ class Runner:
         self.paused = False
         self.stopped_in: str | None = None
         self.failure: WorkbenchError | None = None
+        self.cause: Cause | None = None
+        """What raised the event the run ended with."""
+        self._last_raised: Raised | None = None
         """What made the run end with ``error`` when a skill failed to start or stop."""
         self.last_result: Any = None
         self.wall = 0.0
@@ -167,7 +175,7 @@ class Runner:
         if not result.ok:
             qdot = self._zero
             culprit = order[0][0] if order else self.root
-            found = [Raised.by(culprit, ERROR)]  # instead of any other event
+            found = [Raised.by(culprit, ERROR, origin=result)]  # instead of any other event
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
         self.last_result = result
@@ -184,6 +192,8 @@ class Runner:
                 self._fail(err)
                 final = None
             if final is not None:
+                assert self._last_raised is not None
+                self.cause = cause_of_event(self._last_raised, self.time)
                 self.robot.command(self._zero)
                 self.event = final
                 self.done = True
@@ -203,6 +213,7 @@ class Runner:
         return self.event if self.done else None
 
     def _record_event(self, raised: Raised) -> None:
+        self._last_raised = raised
         self.trace.events.append((self.time, raised.skill.path, raised.event))
         self._order = None  # the active skills change: a new priority order
 
@@ -224,6 +235,7 @@ class Runner:
         cycle = self.cycle
         assert cycle is not None
         self.robot.command(self._zero)
+        self.cause = cause_of_fault(self.root, err, self.time)
         if not isinstance(err, WorkbenchError):
             err = WorkbenchError(f"{type(err).__name__}: {err}")
         self.failure = err
@@ -279,7 +291,7 @@ class Runner:
             frames = {k: _pose(v) for k, v in truth().items()}
             bodies = {k: _pose(v) for k, v in self.robot.truth_bodies().items()}  # type: ignore[attr-defined]
             max_wrench = dict(self.robot.max_wrench)  # type: ignore[attr-defined]
-        message = str(self.failure) if self.failure is not None else None
+        message = self.cause.describe(self.event) if self.cause is not None else None
         status = "ended"
         if self.stopped_in is not None:
             status, message = "stopped", f"stopped after {self.time:.3f} s in {self.stopped_in}"
@@ -290,7 +302,8 @@ class Runner:
             status = "timed out"
             message = f"timed out after {self.time:.3f} s in {self.root.active_path()}"
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
-                         bodies, max_wrench, message, status)
+                         bodies, max_wrench, message, status,
+                         self.cause if status == "ended" else None)
 
 
 def _pose(value: Any) -> dict[str, list[float]]:

@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import mink
@@ -42,8 +43,8 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
-from workbench.errors import WorkbenchError
-from workbench.kinematics.indices import contiguous
+from ..errors import WorkbenchError
+from .indices import contiguous
 
 _BODY_PREFIX = "body:"
 
@@ -196,6 +197,18 @@ class FrameTree:
     def temporary_frames(self) -> list[str]:
         """Names of the temporary frames, in the order they were added."""
         return [n for n, f in self._frames.items() if f.kind == "temporary"]
+
+    @contextmanager
+    def without_temporary_frames(self, hide: bool = True) -> Iterator[None]:
+        """The tree for a moment as a reset leaves it (no temporary frames), then as it
+        was: the same frames, in the same order (a paused run's scripts still own them)."""
+        saved = {n: f for n, f in self._frames.items() if f.kind == "temporary"} if hide else {}
+        for name in saved:
+            del self._frames[name]
+        try:
+            yield
+        finally:
+            self._frames.update(saved)
 
     def is_fixed(self, name: str) -> bool:
         """Whether the frame stays put whatever the joints do (welded to the world)."""

@@ -5,9 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from ..caller import caller_place
+from ..dsl.node import MEMBER, Node
 from ..errors import WorkbenchError
 from . import inheritance as inh
-from .node import MEMBER, Node
 
 if TYPE_CHECKING:
     from .parameter import Parameter
@@ -82,7 +83,7 @@ def explain(view: Parameter) -> Explanation:
 
 
 def _is_basic(chain: inh.Chain) -> bool:
-    from .values import is_basic
+    from ..dsl.values import is_basic
     kind = inh.kind_of(chain)
     return kind is not None and is_basic(kind)
 
@@ -111,7 +112,8 @@ def diff(view: Parameter) -> list[Change]:
     """The own edits of a top-level parameter, against the values its prototype gives."""
     lib = view._lib
     if view._parent is not None:
-        raise WorkbenchError(f"diff() is for top-level parameters; '{view.path}' is not")
+        raise WorkbenchError(f"diff() is for top-level parameters; '{view.path}' is not",
+                             caller_place())
     node = lib._globals[str(view._key)]
     proto = lib._global_view(node.proto) if node.proto else None
     out: list[Change] = []

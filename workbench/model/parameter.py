@@ -22,11 +22,12 @@ import difflib
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
+from ..caller import caller_place as _caller
+from ..dsl.node import NESTED_SLOT, Node
+from ..dsl.values import ValueError_, coerce, is_basic
 from ..errors import WorkbenchError
 from . import inheritance as inh
-from .node import NESTED_SLOT, Node
 from .references import resolve
-from .values import ValueError_, coerce, is_basic, parse_text
 
 if TYPE_CHECKING:
     from .library import Library
@@ -74,11 +75,13 @@ class Parameter:
         lib = self._lib
         if self._gen != lib._gen:
             if self._parent is None:
+                if self._key not in lib._globals:  # e.g. its clone() was undone
+                    raise WorkbenchError(f"'{self.path}' no longer exists", _caller())
                 chain = lib._global_chain(str(self._key), None)
             else:
                 chain = self._parent._child_chain(self._key)
                 if chain is None:
-                    raise WorkbenchError(f"'{self.path}' no longer exists")
+                    raise WorkbenchError(f"'{self.path}' no longer exists", _caller())
             object.__setattr__(self, "_chain", chain)
             object.__setattr__(self, "_gen", lib._gen)
             object.__setattr__(self, "_kids", None)
@@ -220,14 +223,16 @@ class Parameter:
     def _no_child(self, key: Key) -> WorkbenchError:
         res = self._resolved()
         kind = res._kind()
+        where = _caller()
         if isinstance(key, int):
-            return WorkbenchError(f"'{self.path}' has no item {key} (it has {len(self)})")
+            return WorkbenchError(f"'{self.path}' has no item {key} (it has {len(self)})", where)
         if kind not in ("dictionary", "list", "nested"):
-            return WorkbenchError(f"'{self.path}' is a {kind} parameter and has no member '{key}'")
+            return WorkbenchError(f"'{self.path}' is a {kind} parameter and has no member '{key}'",
+                                  where)
         names = list(res.keys())
         near = difflib.get_close_matches(str(key), names, n=1)
         hint = f" (did you mean '{near[0]}'?)" if near else ""
-        return WorkbenchError(f"'{self.path}' has no member '{key}'{hint}")
+        return WorkbenchError(f"'{self.path}' has no member '{key}'{hint}", where)
 
     # ---------------------------------------------------------------- public
     @property
@@ -337,7 +342,7 @@ class Parameter:
         if is_basic(kind):
             for layer in chain:
                 if layer.has_value:
-                    return _parsed(layer, kind)
+                    return layer.native(kind)
             return None
         if kind == "dictionary":
             return {k: self._child(k).value for k in self.keys()}
@@ -450,7 +455,8 @@ class Parameter:
         >>> my = lib["lin_motion"].clone("my_lin", tool="grip_point", axes="z")  # doctest: +SKIP
         """
         if self._parent is not None:
-            raise WorkbenchError(f"only top-level parameters can be cloned; '{self.path}' is not")
+            raise WorkbenchError(f"only top-level parameters can be cloned; '{self.path}' is not",
+                                 _caller())
         return self._lib.clone(new_id, str(self._key), **edits)
 
     def explain(self, path: str | None = None) -> Explanation:
@@ -467,7 +473,8 @@ class Parameter:
         """The DSL of this top-level parameter: only what it states itself."""
         from ..dsl.writer import node_to_xml
         if self._parent is not None:
-            raise WorkbenchError(f"to_xml() is for top-level parameters; '{self.path}' is not")
+            raise WorkbenchError(f"to_xml() is for top-level parameters; '{self.path}' is not",
+                                 _caller())
         return node_to_xml(self._lib._globals[str(self._key)])
 
 
@@ -500,22 +507,6 @@ class _Unset:
 
 
 _UNSET: Any = _Unset()
-
-
-def _parsed(layer: Node, kind: str) -> Any:
-    cached = layer._parsed
-    if cached is not None and cached[0] == kind:
-        return cached[1]
-    if layer.from_python:
-        value = layer.text
-    else:
-        try:
-            value = parse_text(kind, str(layer.text))
-        except ValueError_ as err:
-            raise WorkbenchError(f"{layer.describe()}: {err} (expected {kind})", layer.where) \
-                from None
-    layer._parsed = (kind, value)
-    return value
 
 
 def _copy(value: Any) -> Any:

@@ -148,4 +148,5 @@ def _component(param: Parameter, found: Implementation, scope: SkillScope,
         raise
     except (TypeError, ValueError) as err:
         raise WorkbenchError(f"{param.path}: {klass.__name__}: {err}", param.where) from None
-    return ComponentSpec(found, arguments, frames, param.path, param.where)
+    return ComponentSpec(found, arguments, frames, param.path, param.where,
+                         param.id or str(param.prototype))
