@@ -22,7 +22,8 @@ _PACKAGE = Path(os.path.abspath(__file__)).parent
 # A module that takes edits or names from the user on their way belongs here.
 _API = tuple(str(_PACKAGE / f) for f in (
     "__init__.py", "caller.py", "session.py", "model/library.py", "model/parameter.py",
-    "model/explain.py", "model/edits.py", "model/history.py")) + (contextlib.__file__,)
+    "model/view.py", "model/explain.py", "model/edits.py", "model/history.py",
+)) + (contextlib.__file__,)
 
 
 def caller_place() -> str | None:

@@ -56,7 +56,7 @@ def _skill(lib: Library, file: str, skill: str | None, runnable: bool = False) -
     (`runnable`) it must be a skill."""
     name = skill or _default_skill(lib, file, runnable)
     if name not in lib:
-        raise WorkbenchError(f"--skill: unknown skill '{name}'{lib._did_you_mean(name)}")
+        raise WorkbenchError(f"--skill: unknown skill '{name}'{lib.definitions.did_you_mean(name)}")
     view = lib[name]
     if runnable and not view.is_a("skill"):
         if view.where == "<built-in>":
@@ -111,7 +111,7 @@ def _tree(view: Parameter) -> dict[str, Any]:
                 out["source"] = {"where": src.where, "prototype": src.prototype,
                                  "path": src.path}
         else:
-            res = view._resolved()
+            res = view.resolved()
             if res is not view:
                 out["target"] = res.path
             else:

@@ -143,7 +143,7 @@ class Session:
         self.breakpoints = wanted
         self.runner.start()
         self.paused_on = None
-        self._paused_gen = self.library._gen
+        self._paused_gen = self.library.generation
         return self.runner
 
     def step(self, cycles: int = 1) -> str | None:
@@ -158,7 +158,7 @@ class Session:
             event = runner.step()
             if runner.done:
                 return event
-        self._paused_gen = self.library._gen
+        self._paused_gen = self.library.generation
         return None
 
     def resume(self, timeout: float = 30.0) -> RunResult:
@@ -181,11 +181,11 @@ class Session:
             runner.refresh()
         self.paused_on = None
         result = runner.run(timeout, until=hit)
-        self._paused_gen = self.library._gen
+        self._paused_gen = self.library.generation
         return result
 
     def _edited_since_pause(self) -> bool:
-        return getattr(self, "_paused_gen", self.library._gen) != self.library._gen
+        return getattr(self, "_paused_gen", self.library.generation) != self.library.generation
 
     def stop(self) -> RunResult:
         """Stop the running skill (scripts clean up) and return what ran."""

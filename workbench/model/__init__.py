@@ -2,5 +2,6 @@
 
 from .library import Library
 from .parameter import Parameter
+from .store import Changed, Definitions
 
-__all__ = ["Library", "Parameter"]
+__all__ = ["Changed", "Definitions", "Library", "Parameter"]

@@ -1,76 +1,36 @@
-"""Provenance (DESIGN §3.8): where a value comes from, and what a clone changes."""
+"""Provenance (DESIGN §3.8): where a value comes from, and what a clone changes.
+
+Reading only: `diff` asks what a parameter would read without one of its own
+edits by reading it from other layers (`View.what_if`), never by changing a
+definition.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from ..caller import caller_place
 from ..dsl.node import MEMBER, Node
+from ..dsl.values import is_basic
 from ..errors import WorkbenchError
 from . import inheritance as inh
-
-if TYPE_CHECKING:
-    from .parameter import Parameter
-
-
-@dataclass
-class Step:
-    """One definition read on the way to a value."""
-
-    path: str
-    what: str          # "reference 'axes'", "value", "defined", …
-    where: str | None  # file:line
-    prototype: str | None  # the top-level definition that holds it
-
-    def __str__(self) -> str:
-        by = f" in {self.prototype}" if self.prototype else ""
-        at = f" at {self.where}" if self.where else ""
-        return f"{self.path}: {self.what}{at}{by}"
-
-
-@dataclass
-class Explanation:
-    """The answer of `Parameter.explain()`: the value, and the steps that gave it."""
-
-    path: str
-    value: Any
-    steps: list[Step]
-
-    @property
-    def source(self) -> Step | None:
-        """The step that set the value (None when undefined)."""
-        for step in reversed(self.steps):
-            if step.what.startswith("set"):
-                return step
-        return None
-
-    def __str__(self) -> str:
-        lines = [f"{self.path} = {self.value!r}"]
-        lines += [f"  {'→ ' if i else ''}{s}" for i, s in enumerate(self.steps)]
-        return "\n".join(lines)
-
-    __repr__ = __str__
-
-    def _repr_pretty_(self, p: Any, cycle: bool) -> None:
-        p.text(str(self))
+from .parameter import Parameter
+from .provenance import Change, Explanation, Step
+from .references import resolve
 
 
 def explain(view: Parameter) -> Explanation:
     """The definitions read for `view`'s value: each reference hop, then the
     definition that set the value (or declared it, when undefined)."""
-    from .references import resolve
-
     steps: list[Step] = []
     current = view
     for _ in range(64):  # reference cycles are refused when resolved
-        chain = current._layers()
-        node = inh.decisive(chain)
+        node = inh.decisive(current.layers())
         if node is None or node.ref is None:
             break
         steps.append(Step(current.path, f"reference '{node.ref}'", node.where, node.top))
         current = resolve(current, node)  # one hop: every reference on the way is shown
-    chain = current._layers()
+    chain = current.layers()
     node = inh.decisive(chain)
     if node is not None and node.has_value:
         steps.append(Step(current.path, "set", node.where, node.top))
@@ -83,7 +43,6 @@ def explain(view: Parameter) -> Explanation:
 
 
 def _is_basic(chain: inh.Chain) -> bool:
-    from ..dsl.values import is_basic
     kind = inh.kind_of(chain)
     return kind is not None and is_basic(kind)
 
@@ -95,27 +54,15 @@ def _declared(chain: inh.Chain) -> Node:
     return chain[0]
 
 
-@dataclass
-class Change:
-    """One edit a clone makes against its prototype."""
-
-    path: str
-    before: Any
-    after: Any
-    where: str | None
-
-    def __str__(self) -> str:
-        return f"{self.path}: {self.before!r} → {self.after!r}  ({self.where})"
-
-
 def diff(view: Parameter) -> list[Change]:
     """The own edits of a top-level parameter, against the values its prototype gives."""
-    lib = view._lib
-    if view._parent is not None:
+    if view.enclosing is not None:
         raise WorkbenchError(f"diff() is for top-level parameters; '{view.path}' is not",
                              caller_place())
-    node = lib._globals[str(view._key)]
-    proto = lib._global_view(node.proto) if node.proto else None
+    lib = view.library
+    node = lib.definitions.get(str(view.slot))
+    assert node is not None
+    proto = lib.get(node.proto) if node.proto else None
     out: list[Change] = []
     _walk(view, proto, node, out)
     return out
@@ -128,9 +75,9 @@ def _walk(view: Parameter, proto: Parameter | None, node: Node, out: list[Change
             # an anonymous item appended to a list, or a nested's new child
             kid = None
         else:
-            kid = view._resolved()._child_or_none(key)
-        before_view = proto._resolved()._child_or_none(key) if (proto is not None and
-                                                                key is not None) else None
+            kid = view.resolved().get(key)
+        before_view = proto.resolved().get(key) if (proto is not None and
+                                                    key is not None) else None
         if kid is None:
             out.append(Change(f"{view.path}[+]", None, f"<{entry.tag} {entry.proto or ''}>",
                               entry.where))
@@ -147,17 +94,12 @@ def _walk(view: Parameter, proto: Parameter | None, node: Node, out: list[Change
 def _without(entry: Node, view: Parameter) -> Any:
     """The value `view` would read without this one edit (late bound, through the
     clone: ``my_lin_motion``'s monitor coordinates read ``['z']`` before an edit)."""
-    lib = view._lib
-    saved = (entry.has_value, entry.text, entry.ref, entry._parsed, entry.from_python)
-    entry.has_value, entry.ref, entry._parsed = False, None, None
-    lib._bump()
     try:
-        return _safe(lib[view.path])
+        bare = entry.without_value()
+        layers = tuple(bare if layer is entry else layer for layer in view.layers())
+        return _safe(view.what_if(layers))
     except WorkbenchError as err:
         return f"<{err.message}>"
-    finally:
-        entry.has_value, entry.text, entry.ref, entry._parsed, entry.from_python = saved
-        lib._bump()
 
 
 def _safe(view: Parameter | None) -> Any:

@@ -16,38 +16,58 @@ enclosing ``approach``'s ``tool``.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Protocol, Self, TypeVar
 
 from ..errors import WorkbenchError
 
 if TYPE_CHECKING:
     from ..dsl.node import Node
-    from .parameter import Parameter
 
 
-def resolve(view: Parameter, node: Node) -> Parameter:
-    """The parameter that the reference `node`, reached as `view`, stands for."""
+class Scope(Protocol):
+    """What late binding reads of the parameters it walks (`Parameter` is one)."""
+
+    @property
+    def path(self) -> str: ...
+    @property
+    def enclosing(self) -> Self | None: ...
+    @property
+    def slot(self) -> str | int: ...
+    @property
+    def library(self) -> Any: ...  # its ``get(name)`` gives a global's scope, or None
+    def lookup(self, name: str) -> Self | None: ...
+    def resolved(self) -> Self: ...
+    def get(self, key: str | int) -> Self | None: ...
+
+
+S = TypeVar("S", bound=Scope)
+
+
+def resolve(view: S, node: Node) -> S:
+    """The parameter that the reference `node`, reached as `view`, stands for (one hop:
+    what it finds may be a reference itself)."""
     ref = node.ref or ""
     first, *rest = ref.split(".")
     searched: list[str] = []
-    found: Parameter | None = None
-    scope = view._parent
-    skip = view._key
+    found: S | None = None
+    scope = view.enclosing
+    skip: str | int | None = view.slot
     while scope is not None:
         searched.append(scope.path)
-        found = scope._scope_lookup(first, skip)
-        if found is not None:
-            break
-        scope = scope._parent
-        skip = None  # only the reference itself is skipped
+        if first != skip:  # only the reference itself is skipped
+            found = scope.lookup(first)
+            if found is not None:
+                break
+        scope = scope.enclosing
+        skip = None
     if found is None:
         searched.append("globals")
-        found = view._lib._global_view(first)
+        found = view.library.get(first)
     if found is None:
         raise WorkbenchError(
             f"reference '{ref}' not found; searched: {', '.join(searched)}", node.where)
     for part in rest:
-        nxt = found._resolved()._child_or_none(part)
+        nxt = found.resolved().get(part)
         if nxt is None:
             raise WorkbenchError(
                 f"reference '{ref}': '{found.path}' has no member '{part}'", node.where)

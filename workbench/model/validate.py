@@ -11,38 +11,36 @@ every reference reachable from every top-level parameter.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from ..dsl.node import CLONE, MEMBER, NESTED_SLOT, REFERENCE, TYPE, Node
 from ..dsl.values import is_basic
 from ..errors import Problems, WorkbenchError
 from . import inheritance as inh
 from .parameter import Parameter
 from .restrictions import violation
-
-if TYPE_CHECKING:
-    from .library import Library
+from .view import Owner
 
 
-def validate(lib: Library, ids: list[str]) -> list[WorkbenchError]:
+def validate(lib: Owner, ids: list[str]) -> list[WorkbenchError]:
+    """Problems of the top-level definitions `ids`, just merged into `lib`."""
     report = Problems()
-
+    defs = lib.definitions
     for name in ids:
-        node = lib._globals[name]
+        node = defs.get(name)
+        assert node is not None
         try:
-            lib._global_chain(name, node)
+            defs.chain(name, node)
         except WorkbenchError as err:
             report(err)
             continue
-        view = lib._global_view(name)
-        assert view is not None
+        view = lib.get(name)
+        assert isinstance(view, Parameter)
         _walk(lib, view, node, report)
     return report.items
 
 
-def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
+def _walk(lib: Owner, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
     try:
-        chain = view._layers()
+        chain = view.layers()
         kind = inh.kind_of(chain)
     except WorkbenchError as err:
         report(err)
@@ -72,7 +70,7 @@ def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: A
     if kind == "nested":
         _check_nested(lib, view, node, report)
         try:
-            content = view._child_or_none(NESTED_SLOT)
+            content = view.get(NESTED_SLOT)
         except WorkbenchError as err:
             report(err)
             return
@@ -100,12 +98,12 @@ def _walk(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: A
             _walk_entry(lib, view, e, key, report)
 
 
-def _walk_entry(lib: Library, parent: Parameter, e: Node, key: str | int | None,
+def _walk_entry(lib: Owner, parent: Parameter, e: Node, key: str | int | None,
                 report) -> None:  # noqa: ANN001
     if key is None:
         return
     try:
-        kid = parent._child_or_none(key)
+        kid = parent.get(key)
     except WorkbenchError as err:
         report(err)
         return
@@ -119,7 +117,7 @@ def _walk_entry(lib: Library, parent: Parameter, e: Node, key: str | int | None,
 
 def _position(view: Parameter, e: Node) -> int | None:
     try:
-        for i, it in enumerate(view._list_items()):
+        for i, it in enumerate(view.list_items()):
             if it.chain and it.chain[0] is e:
                 return i
     except WorkbenchError:
@@ -158,13 +156,13 @@ def restriction_problem(view: Parameter, value: object) -> str | None:
     ``restrictions`` are looked up (the check runs for every value loaded).
     """
     if not any(layer.meta is not None and layer.meta.find_entry("restrictions") is not None
-               for layer in view._resolved()._layers()):
+               for layer in view.resolved().layers()):
         return None
     r = view.meta["restrictions"]
     return violation(value, r["enum"].value, r["min"].value, r["max"].value)
 
 
-def _check_nested(lib: Library, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
+def _check_nested(lib: Owner, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
     clones = [e for e in node.entries if e.tag in (CLONE, TYPE, REFERENCE)]
     if len(clones) > 1:
         report(WorkbenchError(
@@ -182,18 +180,18 @@ def _check_nested(lib: Library, view: Parameter, node: Node, report) -> None:  #
         return
     e = clones[0]
     try:
-        chain = lib._global_chain(e.proto or "", e)
+        chain = lib.definitions.chain(e.proto or "", e)
     except WorkbenchError as err:
         report(err)
         return
-    want = lib._globals.get(declared)
+    want = lib.definitions.get(declared)
     if want is None or not any(layer is want for layer in chain):
         report(WorkbenchError(
             f"{e.describe()} in nested {view.path} must derive from '{declared}', "
             f"but its prototypes are {' → '.join(str(n.id) for n in chain)}", e.where))
 
 
-def _walk_meta(lib: Library, view: Parameter, meta: Node, report) -> None:  # noqa: ANN001
+def _walk_meta(lib: Owner, view: Parameter, meta: Node, report) -> None:  # noqa: ANN001
     try:
         mview = view.meta
     except WorkbenchError as err:
@@ -210,7 +208,7 @@ def _line(node: Node) -> str:
     return (node.where or "?").rsplit(":", 1)[-1]
 
 
-def _holds_references(lib: Library, chain: inh.Chain, memo: dict[int, bool]) -> bool:
+def _holds_references(lib: Owner, chain: inh.Chain, memo: dict[int, bool]) -> bool:
     """Whether any definition of a chain, or of what it inherits, holds a reference.
 
     Values were parsed when loaded; a subtree without references has nothing
@@ -219,7 +217,7 @@ def _holds_references(lib: Library, chain: inh.Chain, memo: dict[int, bool]) -> 
     return any(_node_refs(lib, layer, memo) for layer in chain)
 
 
-def _node_refs(lib: Library, node: Node, memo: dict[int, bool]) -> bool:
+def _node_refs(lib: Owner, node: Node, memo: dict[int, bool]) -> bool:
     key = id(node)
     found = memo.get(key)
     if found is not None:
@@ -230,33 +228,33 @@ def _node_refs(lib: Library, node: Node, memo: dict[int, bool]) -> bool:
         if found:
             break
         found = _node_refs(lib, e, memo)
-        if not found and e.proto is not None and e.proto in lib._globals:
-            found = _holds_references(lib, lib._global_chain(e.proto, e), memo)
+        if not found and e.proto is not None and e.proto in lib.definitions:
+            found = _holds_references(lib, lib.definitions.chain(e.proto, e), memo)
     memo[key] = found
     return found
 
 
-def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
+def check_references(lib: Owner, ids: list[str]) -> list[WorkbenchError]:
     """Resolve every reference reachable from the given top-level parameters."""
     found = Problems()
     memo: dict[int, bool] = {}
+    gc = lib.definitions.chain
     for name in ids:
-        view = lib._global_view(name)
-        if view is None:
+        view = lib.get(name)
+        if not isinstance(view, Parameter):
             continue
         stack: list[Parameter] = [view]
         while stack:
             v = stack.pop()
             try:
-                if v._ref_node() is not None:
-                    v._resolved()
+                if v.is_reference:
+                    v.resolved()
                     continue
-                chain = v._layers()
+                chain = v.layers()
                 if not _holds_references(lib, chain, memo):
                     continue
                 kind = inh.kind_of(chain)
                 if kind == "dictionary":
-                    gc = lib._global_chain
                     for k in reversed(inh.dict_keys(chain)):
                         sub = inh.dict_child(chain, k, gc)
                         if sub is None:
@@ -266,21 +264,21 @@ def check_references(lib: Library, ids: list[str]) -> list[WorkbenchError]:
                         if (node is None or node.ref is None) and sub_kind is not None \
                                 and is_basic(sub_kind):
                             continue  # a plain value: parsed when it was loaded or set
-                        stack.append(v._adopt(k, sub))
+                        stack.append(v.child_from(k, sub))
                 elif kind == "nested":
                     content = v.content
                     declared = v.meta["type"].value
                     if content is not None and declared and not content.is_a(declared):
                         raise WorkbenchError(
                             f"nested {v.path} must hold a {declared}, but it holds "
-                            f"{content._resolved().path} (a {content.prototype})",
+                            f"{content.resolved().path} (a {content.prototype})",
                             content.where if content.is_reference else v.where)
                     stack.extend(reversed(list(v)))
                 elif kind == "list":
-                    items = v._list_items()
+                    items = v.list_items()
                     for i in range(len(items) - 1, -1, -1):
                         it = items[i]
-                        stack.append(v._adopt(it.id if it.id is not None else i, it.chain))
+                        stack.append(v.child_from(it.id if it.id is not None else i, it.chain))
                 elif kind is not None:
                     v.value  # noqa: B018 - parse errors surface here
             except WorkbenchError as err:
@@ -300,9 +298,9 @@ def missing_required(view: Parameter) -> list[WorkbenchError]:
     stack: list[Parameter] = [view]
     while stack:
         v = stack.pop()
-        if v._ref_node() is not None:
+        if v.is_reference:
             continue
-        kind = inh.kind_of(v._layers())
+        kind = inh.kind_of(v.layers())
         if kind in ("dictionary", "list", "nested"):
             stack.extend(reversed(list(v)))
         elif kind is not None:
@@ -320,13 +318,13 @@ def missing_required(view: Parameter) -> list[WorkbenchError]:
 def _owner_where(view: Parameter) -> str | None:
     """file:line of the nearest enclosing definition made by the path's top-level parameter."""
     root = view
-    while root._parent is not None:
-        root = root._parent
-    top = str(root._key)
+    while root.enclosing is not None:
+        root = root.enclosing
+    top = str(root.slot)
     v: Parameter | None = view
     while v is not None:
-        first = v._layers()[0]
+        first = v.layers()[0]
         if first.top == top and first.where:
             return first.where
-        v = v._parent
+        v = v.enclosing
     return root.where
