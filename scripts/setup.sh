@@ -22,3 +22,16 @@ cat > "$VENV/share/jupyter/lab/settings/overrides.json" <<'JSON'
   }
 }
 JSON
+# Headless Chromium for the viewer's browser tests (DESIGN §13). A machine
+# without apt-get (or without root/sudo) still gets the venv; the browser tests
+# then fail, naming this step, rather than skip.
+if ! command -v chromium >/dev/null 2>&1; then
+  SUDO=""
+  [ "$(id -u)" = 0 ] || SUDO=$(command -v sudo || true)
+  if ! { command -v apt-get >/dev/null 2>&1 && { [ "$(id -u)" = 0 ] || [ -n "$SUDO" ]; } \
+         && $SUDO apt-get update -qq \
+         && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium >/dev/null; }; then
+    echo "setup.sh: warning: chromium is missing and could not be installed (apt-get as root):" \
+         "the browser tests (tests/test_viz_server.py) will fail" >&2
+  fi
+fi
