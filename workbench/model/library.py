@@ -46,8 +46,7 @@ class Library:
         self.definitions = Definitions()
         self._history = History(self.definitions)
         self._editor = Editor(self.definitions, self._history, self.get)
-        self._views: dict[str, Parameter] = {}
-        self._views_generation = -1
+        self._views: dict[str, Parameter] = self.definitions.new_cache()
         self._files: list[Path] = []
 
     # ----------------------------------------------------------------- names
@@ -78,13 +77,10 @@ class Library:
 
     def get(self, name: str) -> Parameter | None:
         """The top-level parameter `name` (a primitive too), or None."""
-        defs = self.definitions
-        if self._views_generation != defs.generation:
-            self._views.clear()
-            self._views_generation = defs.generation
         view = self._views.get(name)
         if view is not None:
             return view
+        defs = self.definitions
         if name not in defs:
             return None
         view = Parameter(self, None, name, defs.chain(name))

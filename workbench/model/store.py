@@ -8,7 +8,8 @@ primitives), and three things everything else reads:
   primitive last, cached until the next change;
 - `generation`: a counter moved by every change (a load, an edit, an undo, a
   definition added or removed), so a reader can tell that what it computed is
-  stale — the views of `parameter.py` cache by it;
+  stale — the views of `view.py` cache by it; a dict from `new_cache()` is
+  emptied at every change instead (the library's views of global names);
 - change notifications: ``unsubscribe = store.subscribe(callback)``; after each
   successful load, edit (or group of edits), undo, redo, and a temporary
   block's edits and their revert, every callback gets one `Changed` record.
@@ -26,6 +27,7 @@ import difflib
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from ..dsl.node import PRIMITIVE, Node
 from ..errors import WorkbenchError
@@ -71,8 +73,8 @@ class Definitions:
         """Moved by every change (`touch`); read it, never set it."""
         self.meta_base: inh.Chain = (meta_base(), self._nodes["dictionary"])
         """The chain every parameter's meta ends with (DESIGN §3.10)."""
-        self._chains: dict[str, inh.Chain] = {}
-        self._chains_generation = 0
+        self._caches: list[dict[Any, Any]] = []
+        self._chains: dict[str, inh.Chain] = self.new_cache()
         self._observers: list[Observer] = []
 
     # ------------------------------------------------------------------ names
@@ -88,16 +90,26 @@ class Definitions:
         return [k for k, n in self._nodes.items() if n.tag != PRIMITIVE]
 
     def define(self, name: str, node: Node) -> None:
+        """Make `node` the definition of the global `name`."""
         self._nodes[name] = node
         self.touch()
 
     def remove(self, name: str) -> None:
+        """Forget the global `name` (an undone clone, a load rolled back)."""
         self._nodes.pop(name, None)
         self.touch()
 
     def touch(self) -> None:
         """Say that definitions changed: every cached reading is stale."""
         self.generation += 1
+        for cache in self._caches:
+            cache.clear()
+
+    def new_cache(self) -> dict[Any, Any]:
+        """A dict for what a reader computes from the definitions, emptied at every change."""
+        cache: dict[Any, Any] = {}
+        self._caches.append(cache)
+        return cache
 
     def did_you_mean(self, name: str) -> str:
         """`` (did you mean 'x'?)`` for the nearest global name, or ``""``."""
@@ -108,26 +120,24 @@ class Definitions:
         """The prototype chain of the global `name`: its definition, its prototype's, …,
         the primitive. An unknown prototype or a cycle is an error at the definition
         that names it (`user` when `name` itself is unknown)."""
-        if self._chains_generation != self.generation:
-            self._chains.clear()
-            self._chains_generation = self.generation
         chain = self._chains.get(name)
         if chain is not None:
             return chain
-        seen: list[str] = []
+        seen: dict[str, None] = {}  # the names walked, in order (a set that keeps it)
         nodes: list[Node] = []
         current = name
         while True:
             node = self._nodes.get(current)
             if node is None:
-                where_node = self._nodes[seen[-1]] if seen else user
+                where_node = self._nodes[next(reversed(seen))] if seen else user
                 raise WorkbenchError(
                     f"unknown prototype '{current}'{self.did_you_mean(current)}",
                     where_node.where if where_node is not None else None)
             if current in seen:
-                cycle = " → ".join(seen[seen.index(current):] + [current])
+                walked = list(seen)
+                cycle = " → ".join(walked[walked.index(current):] + [current])
                 raise WorkbenchError(f"cycle of prototypes: {cycle}", node.where)
-            seen.append(current)
+            seen[current] = None
             nodes.append(node)
             if node.tag == PRIMITIVE:
                 break
