@@ -67,7 +67,7 @@ class Library:
         self[name].value = new
 
     def __contains__(self, name: object) -> bool:
-        return name in self.definitions
+        return isinstance(name, str) and name in self.definitions
 
     def __iter__(self) -> Iterator[str]:
         return iter(self.ids())

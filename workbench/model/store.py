@@ -82,8 +82,8 @@ class Definitions:
         """The top-level definition of `name` (a primitive's too), or None."""
         return self._nodes.get(name)
 
-    def __contains__(self, name: object) -> bool:
-        return isinstance(name, str) and name in self._nodes
+    def __contains__(self, name: str) -> bool:
+        return name in self._nodes
 
     def names(self) -> list[str]:
         """Global names defined by files and clones (not the built-in primitives), in order."""

@@ -52,26 +52,41 @@ class Owner(Protocol):
 
 
 class View:
-    """One parameter as reached along a path; every read is live."""
+    """One parameter as reached along a path; every read is live.
 
-    __slots__ = ("_lib", "_defs", "_parent", "_key", "_chain", "_gen", "_kids", "_target",
-                 "_items", "_cached_value", "_path", "_names", "_via")
+    Where it was reached, read-only attributes (assigning to one is refused):
+
+    - `enclosing`: the parameter this one was reached from (None at top level);
+    - `slot`: its place there — an id, a list position, ``*`` (a nested's child)
+      or ``@meta``; for a top-level parameter, its global name;
+    - `via`: the reference it was reached through (an edit here would land in
+      what the reference stands for), or None.
+    """
+
+    __slots__ = ("enclosing", "slot", "via", "_lib", "_defs", "_chain", "_gen", "_kids",
+                 "_target", "_items", "_cached_value", "_path", "_names")
+    enclosing: Self | None
+    slot: Key
+    via: Self | None
 
     def __init__(self, lib: Owner, parent: View | None, key: Key, chain: inh.Chain) -> None:
+        # `Parameter.__setattr__` edits; the view's own state is set past it (a view is
+        # made for every child read: one lookup of the setter, not thirteen)
+        put = object.__setattr__
         defs = lib.definitions
-        object.__setattr__(self, "_lib", lib)
-        object.__setattr__(self, "_defs", defs)
-        object.__setattr__(self, "_parent", parent)
-        object.__setattr__(self, "_key", key)
-        object.__setattr__(self, "_chain", chain)
-        object.__setattr__(self, "_gen", defs.generation)
-        object.__setattr__(self, "_kids", None)  # made when the first child is
-        object.__setattr__(self, "_target", None)
-        object.__setattr__(self, "_items", None)
-        object.__setattr__(self, "_cached_value", _UNSET)
-        object.__setattr__(self, "_path", None)
-        object.__setattr__(self, "_names", None)
-        object.__setattr__(self, "_via", None)  # the reference this view was reached through
+        put(self, "_lib", lib)
+        put(self, "_defs", defs)
+        put(self, "enclosing", parent)
+        put(self, "slot", key)
+        put(self, "_chain", chain)
+        put(self, "_gen", defs.generation)
+        put(self, "_kids", None)  # made when the first child is
+        put(self, "_target", None)
+        put(self, "_items", None)
+        put(self, "_cached_value", _UNSET)
+        put(self, "_path", None)
+        put(self, "_names", None)
+        put(self, "via", None)
 
     # ------------------------------------------------------------ where it is
     @property
@@ -80,26 +95,9 @@ class View:
         return self._lib
 
     @property
-    def enclosing(self) -> Self | None:
-        """The parameter this one was reached from (None for a top-level one)."""
-        return self._parent  # type: ignore[return-value]
-
-    @property
-    def slot(self) -> Key:
-        """Its place in `enclosing`: an id, a list position, ``*`` (a nested's child) or
-        ``@meta``; for a top-level parameter, its global name."""
-        return self._key
-
-    @property
-    def via(self) -> Self | None:
-        """The reference this view was reached through (an edit here would land in what
-        the reference stands for), or None."""
-        return self._via  # type: ignore[return-value]
-
-    @property
     def id(self) -> str | None:
         """The parameter's id (None for an anonymous list item)."""
-        key = self._key
+        key = self.slot
         return key if isinstance(key, str) and key not in (NESTED_SLOT, META_SLOT) else None
 
     @property
@@ -108,11 +106,11 @@ class View:
         path = self._path
         if path is not None:
             return path
-        key = self._key
-        if self._parent is None:
+        key = self.slot
+        if self.enclosing is None:
             path = str(key)
         else:
-            base = self._parent.path
+            base = self.enclosing.path
             if isinstance(key, int):
                 path = f"{base}[{key}]"
             elif key == NESTED_SLOT:
@@ -130,24 +128,25 @@ class View:
         then its prototype's, …, the primitive); re-read after every change."""
         if self._gen != self._defs.generation:
             chain = self._fresh_chain()
-            object.__setattr__(self, "_chain", chain)
-            object.__setattr__(self, "_gen", self._defs.generation)
-            object.__setattr__(self, "_kids", None)
-            object.__setattr__(self, "_target", None)
-            object.__setattr__(self, "_items", None)
-            object.__setattr__(self, "_cached_value", _UNSET)
-            object.__setattr__(self, "_names", None)
+            put = object.__setattr__
+            put(self, "_chain", chain)
+            put(self, "_gen", self._defs.generation)
+            put(self, "_kids", None)
+            put(self, "_target", None)
+            put(self, "_items", None)
+            put(self, "_cached_value", _UNSET)
+            put(self, "_names", None)
         return self._chain
 
     def _fresh_chain(self) -> inh.Chain:
-        parent = self._parent
+        parent = self.enclosing
         if parent is None:
-            if self._key not in self._defs:  # e.g. its clone() was undone
+            if self.slot not in self._defs:  # e.g. its clone() was undone
                 raise WorkbenchError(f"'{self.path}' no longer exists", _caller())
-            return self._defs.chain(str(self._key))
-        if self._key == META_SLOT:
+            return self._defs.chain(str(self.slot))
+        if self.slot == META_SLOT:
             return inh.meta_chain(parent.resolved().layers(), self._defs.meta_base)
-        chain = parent._child_chain(self._key)
+        chain = parent._child_chain(self.slot)
         if chain is None:
             raise WorkbenchError(f"'{self.path}' no longer exists", _caller())
         return chain
@@ -220,7 +219,7 @@ class View:
     def what_if(self, layers: inh.Chain) -> Self:
         """This parameter as it would read from other `layers`, in the same scope:
         nothing is changed and nothing cached (``explain``'s "before this edit")."""
-        return type(self)(self._lib, self._parent, self._key, layers)
+        return type(self)(self._lib, self.enclosing, self.slot, layers)
 
     def _child_chain(self, key: Key) -> inh.Chain | None:
         """Chain of child `key` of this (non-reference) parameter."""
@@ -253,8 +252,8 @@ class View:
             target_kid = res._child_or_none(key)
             if target_kid is None:
                 return None
-            kid = type(self)(self._lib, target_kid._parent, target_kid._key, target_kid._chain)
-            object.__setattr__(kid, "_via", self)
+            kid = type(self)(self._lib, target_kid.enclosing, target_kid.slot, target_kid._chain)
+            object.__setattr__(kid, "via", self)
             return self._remember(key, kid)
         kind = inh.kind_of(self._chain)
         if kind == "nested" and key != NESTED_SLOT:
@@ -309,7 +308,8 @@ class View:
 
     @property
     def is_reference(self) -> bool:
-        return self.reference_id is not None
+        node = inh.decisive(self.layers())
+        return node is not None and node.ref is not None
 
     @property
     def reference_id(self) -> str | None:
@@ -352,7 +352,7 @@ class View:
         if res._cached_value is not _UNSET:
             return _copy(res._cached_value)
         # a nested's child shares its path
-        mark = (id(self._defs), 1 if res._key == NESTED_SLOT else 0, res.path)
+        mark = (id(self._defs), 1 if res.slot == NESTED_SLOT else 0, res.path)
         if mark in _READING:  # a container whose value contains itself
             raise WorkbenchError(f"the value of {res.path} contains itself (through a "
                                  "reference)", res.where)
