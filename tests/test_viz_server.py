@@ -49,9 +49,11 @@ def viz_threads() -> list[str]:
             if t.name.startswith(("meshcat-server", "workbench-viewer"))]
 
 
-def live_children() -> list[psutil.Process]:
-    return [p for p in psutil.Process().children(recursive=True)
-            if p.status() != psutil.STATUS_ZOMBIE]
+def live_children() -> set[int]:
+    """Pids of this process's live children (other tests may leave some, e.g.
+    multiprocessing's resource tracker: compare before and after)."""
+    return {p.pid for p in psutil.Process().children(recursive=True)
+            if p.status() != psutil.STATUS_ZOMBIE}
 
 
 @pytest.fixture
@@ -70,7 +72,7 @@ def scene_transform(server: MeshcatServer, path: str) -> np.ndarray:
 # -- the server stays home --------------------------------------------------
 
 def test_the_server_listens_on_127_0_0_1_only_and_starts_no_process():
-    before = listening()
+    before, children = listening(), live_children()
     server = MeshcatServer()
     try:
         opened = listening() - before
@@ -78,12 +80,13 @@ def test_the_server_listens_on_127_0_0_1_only_and_starts_no_process():
         assert not any(ip in ("0.0.0.0", "::") for ip, _ in listening())
         assert server.url == f"http://127.0.0.1:{server.port}/static/"
         assert server.zmq_url == f"tcp://127.0.0.1:{server.zmq_port}"
-        assert live_children() == []
+        assert live_children() == children
     finally:
         server.close()
 
 
 def test_close_frees_both_ports_and_leaves_no_thread_or_process():
+    children = live_children()
     server = MeshcatServer()
     ports = (server.port, server.zmq_port)
     server.visualizer["box"].set_object(g.Box([0.1, 0.1, 0.1]))
@@ -91,7 +94,7 @@ def test_close_frees_both_ports_and_leaves_no_thread_or_process():
     server.close()  # idempotent
     assert not {port for _, port in listening()} & set(ports)
     assert viz_threads() == []
-    assert live_children() == []
+    assert live_children() == children
     again = MeshcatServer(*ports)  # both free again (for a server: TIME_WAIT allowed)
     again.close()
 

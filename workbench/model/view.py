@@ -179,7 +179,6 @@ class View:
         object.__setattr__(self, "_target", target)
         return target
 
-    _resolved = resolved  # the old name, read by kinematics/from_parameters.py until it moves
 
     def list_items(self) -> list[inh.Item]:
         """The items of a list, inherited ones first (DESIGN §3.5), each its id and layers."""
