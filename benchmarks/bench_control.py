@@ -103,7 +103,7 @@ def setup() -> tuple[Stack, list[list[Task]], np.ndarray]:
             loop = loop_from_parameters(tree, skill["kinematic_elements"][0])
             param = skill[task_path[0]][task_path[1]]
             levels.append([task_from_parameters(param, skill=skill, loop=loop)])
-        # as the execution loop builds it (Runner): acceleration limits, the priority
+        # as the control loop builds it (ControlLoop): acceleration limits, the priority
         # report kept lazily, per cycle
         stack = Stack.from_robot(lib["robot"], tree, report="lazy", acceleration=True)
         assert stack.acceleration_limit is not None

@@ -10,7 +10,7 @@ per cycle: the skills' start and stop on events (scripts, loops and tasks
 built, monitors reset; the root's first start is outside the loop).
 Goals: ≥ 10× real time (20× the aim), overhead < 50 µs.
 
-The runner's ``timing["coordination"]`` also holds the robot command and the
+The control loop's ``timing["coordination"]`` also holds the robot command and the
 skill switches; both are timed here on the side (wrappers on the robot's
 ``command`` and each skill's ``start``/``stop``) and taken out of it.
 """

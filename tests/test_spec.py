@@ -29,7 +29,7 @@ Outcome = tuple[str | None, int, list[tuple[float, str, str]]]
 
 def run_pickled_spec(payload: bytes, scene: str) -> Outcome:
     """In a worker: the spec and the scene's name are all it gets (no library, no XML)."""
-    from workbench.execution.runner import Runner
+    from workbench.execution.control_loop import ControlLoop
     from workbench.robot.mujoco_driver import MujocoRobot
 
     spec = pickle.loads(payload)
@@ -37,7 +37,7 @@ def run_pickled_spec(payload: bytes, scene: str) -> Outcome:
     robot = MujocoRobot(spec.robot, scene)
     robot.reset()
     tree = FrameTree(build_kinematic_model(spec.robot, scene), spec.robot.joints)
-    result = Runner.from_spec(spec, robot, tree).run(TIMEOUT)
+    result = ControlLoop.from_spec(spec, robot, tree).run(TIMEOUT)
     return result.event, result.cycles, result.trace.events
 
 

@@ -28,8 +28,8 @@ from typing import Any
 
 from .caller import caller_place
 from .errors import WorkbenchError
+from .execution.control_loop import ControlLoop
 from .execution.result import RunResult
-from .execution.runner import Runner
 from .kinematics import FrameTree
 from .model import Library, Parameter
 
@@ -88,10 +88,11 @@ class Session:
             raise WorkbenchError(err.message, where) from None
         self.tree = FrameTree(build_kinematic_model(description, scene), description.joints)
         self.method = method
-        self.runner: Runner | None = None
+        self.runner: ControlLoop | None = None
+        """The control loop of the current (or last) run."""
         self.breakpoints: set[str] = set()
         self.paused_on: str | None = None
-        self.observers: list[Callable[[Runner], None]] = []
+        self.observers: list[Callable[[ControlLoop], None]] = []
         self._overrides: list[Any] = []
 
     # ------------------------------------------------------------- one run
@@ -106,7 +107,7 @@ class Session:
         return result
 
     def start(self, skill: str | Parameter, breakpoints: Iterable[str] = (),
-              reset: bool = True) -> Runner:
+              reset: bool = True) -> ControlLoop:
         """Build the skill and start it (paused before its first cycle)."""
         from .model.validate import missing_required
 
@@ -123,7 +124,8 @@ class Session:
         # Built and checked before anything changes (against the frames a reset leaves):
         # a mistake leaves a paused run as it was.
         with self.tree.without_temporary_frames(reset):
-            runner = Runner(param, self.robot_param, self.robot, self.tree, method=self.method)
+            runner = ControlLoop(param, self.robot_param, self.robot, self.tree,
+                                 method=self.method)
             wanted = {breakpoints} if isinstance(breakpoints, str) else set(breakpoints)
             known = events_of(runner.root)
             unknown = sorted(wanted - known)
@@ -167,7 +169,7 @@ class Session:
         _check_timeout(timeout, caller_place())
         seen = len(runner.trace.events)
 
-        def hit(r: Runner) -> bool:
+        def hit(r: ControlLoop) -> bool:
             nonlocal seen
             for _t, _path, event in r.trace.events[seen:]:
                 if event in self.breakpoints:
@@ -200,7 +202,7 @@ class Session:
             return None
         return self.runner.root.active_path()
 
-    def _runner(self) -> Runner:
+    def _runner(self) -> ControlLoop:
         if self.runner is None:
             raise WorkbenchError("no skill started: call start(skill) or run(skill) first",
                                  caller_place())

@@ -2,7 +2,7 @@
 
 Skills are the states of a hierarchical statechart; monitors raise its
 events. This module decides which events a control cycle raises and how they
-are processed; the runner (`workbench.execution.runner`) calls
+are processed; the control loop (`workbench.execution.control_loop`) calls
 `raised_events` after the skills are evaluated and `process_events` after
 the command is sent. The rules, sismic-style:
 
@@ -111,7 +111,7 @@ def process_events(root: Skill, raised: list[Raised], cycle: Cycle,
     `on_event` is told of each event before it is processed (stale ones are
     not). Returns the event the root ended with -- the root is stopped then --
     or None while it runs. An exception of a skill's start or stop propagates
-    (the runner ends the run with ``error``).
+    (the control loop ends the run with ``error``).
     """
     for r in raised:
         if r.stale():

@@ -1,6 +1,6 @@
 """What raised the event a run ended with (`RunResult.cause`).
 
-The runner asks here once the run has ended: `cause_of_event` for an event a
+The control loop asks here once the run has ended: `cause_of_event` for an event a
 monitor, a composite skill or the solver raised, `cause_of_fault` for an
 exception of a skill's start, step or stop (the innermost script, monitor or
 skill of the tree in the traceback is the culprit).

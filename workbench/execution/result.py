@@ -26,11 +26,14 @@ class Trace:
 
     def append(self, time: float, path: str, q: np.ndarray, qdot: np.ndarray,
                wrench: np.ndarray, errors: dict[str, float], solve: Any) -> None:
+        """One cycle's row. `q` and `qdot` are copied (a driver or the solver may reuse
+        its arrays); `wrench` is kept as given: the tared wrench (`Cycle.wrench`) is
+        a new array every time it is read."""
         self.time.append(time)
         self.path.append(path)
         self.q.append(q.copy())
         self.qdot.append(qdot.copy())
-        self.wrench.append(wrench.copy())
+        self.wrench.append(wrench)
         self.errors.append(errors)
         self.solves.append(solve)
 

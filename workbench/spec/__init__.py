@@ -15,8 +15,8 @@ can go to a worker process or a viewer:
 2. **runtime**: `workbench.coordination.build_skill(spec, BuildContext(tree,
    spec.robot))` builds the skills, their loops, tasks, controllers,
    monitors and scripts from the spec alone, without checking again; the
-   execution loop (`workbench.execution.runner.Runner`, or
-   `Runner.from_spec` in a worker) runs them. After an edit, the spec is
+   control loop (`workbench.execution.control_loop.ControlLoop`, or
+   `ControlLoop.from_spec` in a worker) runs them. After an edit, the spec is
    made again from the parameters and the running skills take its loops
    and tasks (`Skill.refresh`).
 

@@ -1,22 +1,41 @@
 """The control loop (DESIGN §8): one skill tree on one robot, cycle by cycle.
 
-Each cycle, at the control rate:
+`ControlLoop.step` runs one cycle at the control rate, in seven phases, each
+a method of its own (what it reads and what it changes in its docstring):
 
-1. read the robot (q, q̇, wrench, digital inputs) and pose the frame tree;
-2. every active skill evaluates its kinematic loops and updates its tasks;
-3. monitors are checked (`workbench.coordination.interpreter.raised_events`);
-4. the strict-priority stack solves for q̇ — on failure q̇ = 0 this same cycle
-   and the event ``error`` is raised by the highest-priority active skill;
-5. q̇ is commanded; the cycle's events are processed one after another,
-   each run-to-completion (`workbench.coordination.interpreter.process_events`);
-6. the robot advances one period (physics substeps; paced to real time if asked).
+1. **read** (`_read`): the robot's state (q, q̇, wrench, digital inputs) into
+   the cycle -- the controller sees only what `RobotInterface.read` gives,
+   never the plant;
+2. **evaluate** (`_evaluate`): the frame tree is posed at q; every active
+   skill evaluates its kinematic loops and updates its tasks and controllers;
+3. **check monitors** (`_check_monitors`): the events the cycle raises
+   (`workbench.coordination.interpreter.raised_events`); then, when the
+   active skills changed, the tasks' priority order is made again (`_order_tasks`);
+4. **solve** (`_solve`): the strict-priority stack (or the weighted solver)
+   finds q̇;
+5. **command** (`_command`): q̇ goes to the robot -- zero if the solve failed,
+   and then the highest-priority active skill raises ``error`` instead of the
+   cycle's other events -- and the cycle goes into the trace;
+6. **dispatch events** (`_dispatch_events`): the cycle's events are processed
+   one after another, each run-to-completion
+   (`workbench.coordination.interpreter.process_events`); an event that ends
+   the root skill ends the run;
+7. **advance** (`_advance`): the robot moves on one period (physics substeps;
+   paced to real time if asked), the loop's clock with it.
 
-The run ends when the root skill ends with an event, or at the timeout.
-The controller sees only what `RobotInterface.read` gives, never the plant.
+An exception of a skill's evaluation or of a monitor (phases 2-3) ends the run
+with ``error`` at once (`_fail`: zero velocity, every running skill stopped);
+the cycle still advances. The run ends when the root skill ends with an event,
+or at the timeout (`run`).
 
-A runner runs a skill's spec (`workbench.spec`): given a skill parameter it
-makes the spec itself (and makes it again in `refresh`, after edits);
-`Runner.from_spec` runs a spec made elsewhere (a worker process).
+``timing`` adds up wall seconds per part of the cycle, as the benchmarks read
+them: ``robot`` (starting the run, read, advance), ``evaluate`` (phase 2),
+``coordination`` (phases 3, 5 and 6: monitors, priority order, command,
+trace, events) and ``solve`` (phase 4).
+
+A control loop runs a skill's spec (`workbench.spec`): given a skill parameter
+it makes the spec itself (and makes it again in `refresh`, after edits);
+`ControlLoop.from_spec` runs a spec made elsewhere (a worker process).
 
 What raised the final event (a monitor, the solver, a script's or skill's
 exception) is kept as `RunResult.cause`, with the file:line of its parameter
@@ -27,7 +46,7 @@ from __future__ import annotations
 
 import time as _time
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -50,14 +69,19 @@ from ..spec import skill_spec
 from .cause import cause_of_event, cause_of_fault
 from .result import Cause, RunResult, Trace
 
-Observer = Callable[["Runner"], None]
+if TYPE_CHECKING:
+    from ..control.stack import SolveResult
+
+Observer = Callable[["ControlLoop"], None]
 
 
-class Runner:
+class ControlLoop:
     """Runs a skill parameter on a robot; `step` one cycle, or `run` to the end.
 
-    >>> runner = Runner(lib["my_lin_motion"], lib["robot"], robot, tree)   # doctest: +SKIP
-    >>> result = runner.run(timeout=10.0)                                    # doctest: +SKIP
+    >>> loop = ControlLoop(lib["my_lin_motion"], lib["robot"], robot, tree)   # doctest: +SKIP
+    >>> result = loop.run(timeout=10.0)                                       # doctest: +SKIP
+
+    A `workbench.Session` keeps the loop of its current run as ``session.runner``.
     """
 
     def __init__(self, skill: Parameter | SkillSpec, robot_param: Parameter | None,
@@ -98,6 +122,7 @@ class Runner:
         self.cycles = 0
         self.time = 0.0
         self.observers: list[Observer] = []
+        """Called with the loop after every completed cycle."""
         self.paused = False
         self.stopped_in: str | None = None
         self.failure: WorkbenchError | None = None
@@ -108,8 +133,8 @@ class Runner:
         self.last_result: Any = None
         self.wall = 0.0
         self.timing = dict.fromkeys(("robot", "evaluate", "coordination", "solve"), 0.0)
-        """Wall seconds per part of the cycle: robot I/O and physics, skill evaluation
-        (loops, tasks, controllers), coordination (monitors, events, trace), solve."""
+        """Wall seconds per part of the cycle (module doc): robot I/O and physics, skill
+        evaluation (loops, tasks, controllers), coordination (monitors, events, trace), solve."""
         self._zero = np.zeros(tree.n_joints)
         self._order: list[tuple[Skill, Any]] | None = None
         self._levels: list[list[Any]] = []
@@ -117,8 +142,8 @@ class Runner:
 
     @classmethod
     def from_spec(cls, spec: SkillSpec, robot: RobotInterface, tree: FrameTree,
-                  **options: Any) -> Runner:
-        """A runner of a spec made elsewhere (`workbench.spec.skill_spec`), e.g. in
+                  **options: Any) -> ControlLoop:
+        """A loop running a spec made elsewhere (`workbench.spec.skill_spec`), e.g. in
         another process: `tree` is the frame tree of the same robot and scene."""
         return cls(spec, None, robot, tree, **options)
 
@@ -137,70 +162,34 @@ class Runner:
         self._order = None
 
     def step(self) -> str | None:
-        """One control cycle; returns the event the root ended with, if it did."""
+        """One control cycle, phase by phase (module doc); returns the event the root
+        ended with, if it did."""
         if self.done:
             return self.event
         clock = _time.perf_counter
         t0 = clock()
         if self.cycle is None:
             self.start()
-        cycle = self.cycle
-        assert cycle is not None
-        state = self.robot.read()
-        cycle.state = state
-        cycle.time = self.time
-        cycle.index = self.cycles
+        cycle = self._read()
         t1 = clock()
-        self.tree.update(state.q)
         try:
-            self.root.step(cycle)
+            self._evaluate(cycle)
             t2 = clock()
-            found = raised_events(self.root, cycle)
+            raised = self._check_monitors(cycle)
         except Exception as err:  # noqa: BLE001 - a monitor's or script's bug
             self._fail(err)
-            self.robot.wait_cycle()
-            self.cycles += 1
-            self.time += self.dt
+            self._advance()
             return self.event
-        if self._order is None:  # the active skills changed: new priority order
-            self._order = self.root.task_order()
-            self._levels = [[task] for _skill, task in self._order]
-            self._path = self.root.active_path()
-        order = self._order
+        if self._order is None:  # the active skills changed
+            self._order_tasks()
         t3 = clock()
-        result = (self.stack.solve(self._levels, self.dt, update=False) if self.weighted is None
-                  else self._solve_weighted())
+        result = self._solve()
         t4 = clock()
-        qdot = result.qdot
-        if not result.ok:
-            qdot = self._zero
-            culprit = order[0][0] if order else self.root
-            found = [Raised.by(culprit, ERROR, origin=result)]  # instead of any other event
-            cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
-        self.robot.command(qdot)
-        self.last_result = result
-        if self.record:
-            errors: dict[str, float] = {}
-            for _s, task in order:
-                errors.update(task.errors)
-            self.trace.append(self.time, self._path, state.q, qdot, cycle.wrench, errors,
-                              result)
-        if found:
-            try:
-                final = process_events(self.root, found, cycle, self._record_event)
-            except Exception as err:  # noqa: BLE001 - a skill failed to start or stop
-                self._fail(err)
-                final = None
-            if final is not None:
-                assert self._last_raised is not None
-                self.cause = cause_of_event(self._last_raised, self.time)
-                self.robot.command(self._zero)
-                self.event = final
-                self.done = True
+        raised = self._command(cycle, result, raised)
+        if raised:
+            self._dispatch_events(cycle, raised)
         t5 = clock()
-        self.robot.wait_cycle()
-        self.cycles += 1
-        self.time += self.dt
+        self._advance()
         t6 = clock()
         timing = self.timing
         timing["robot"] += (t1 - t0) + (t6 - t5)
@@ -212,12 +201,99 @@ class Runner:
             observer(self)
         return self.event if self.done else None
 
+    # ------------------------------------------------------------------ phases
+    def _read(self) -> Cycle:
+        """Phase 1. Reads the robot (`RobotInterface.read`); changes the cycle: its
+        state, time and index (the loop's clock and cycle count)."""
+        cycle = self.cycle
+        assert cycle is not None
+        cycle.state = self.robot.read()
+        cycle.time = self.time
+        cycle.index = self.cycles
+        return cycle
+
+    def _evaluate(self, cycle: Cycle) -> None:
+        """Phase 2. Reads the cycle's q; changes the frame tree (posed at q) and the
+        active skills (loops evaluated, tasks and controllers updated, scripts stepped)."""
+        self.tree.update(cycle.state.q)
+        self.root.step(cycle)
+
+    def _check_monitors(self, cycle: Cycle) -> list[Raised]:
+        """Phase 3. Reads the active skills' monitors; returns the events they raise
+        this cycle, in pre-order. Changes only what the monitors keep between checks
+        (a threshold's samples) and each skill's ``raised_by``."""
+        return raised_events(self.root, cycle)
+
+    def _order_tasks(self) -> None:
+        """End of phase 3, when the active skills changed (an event, a start, a refresh).
+        Reads the active skills; changes the priority order of their tasks, the solver's
+        levels and the active path the trace records."""
+        self._order = self.root.task_order()
+        self._levels = [[task] for _skill, task in self._order]
+        self._path = self.root.active_path()
+
+    def _solve(self) -> SolveResult:
+        """Phase 4. Reads the tasks' levels (updated in phase 2); returns q̇ and the
+        solve's status. Changes nothing but the solver's own state."""
+        if self.weighted is None:
+            return self.stack.solve(self._levels, self.dt, update=False)
+        return self._solve_weighted()
+
+    def _command(self, cycle: Cycle, result: SolveResult,
+                 raised: list[Raised]) -> list[Raised]:
+        """Phase 5. Reads the solve's result; changes the robot's command (q̇, or zero
+        when the solve failed), ``last_result`` and the trace (one row: active path, q,
+        q̇, tared wrench, the tasks' errors, the solve). Returns the events to dispatch:
+        the raised ones, or, after a failed solve, only ``error`` from the
+        highest-priority active skill (logged in the cycle)."""
+        order = self._order or []  # made in phase 3
+        qdot = result.qdot
+        if not result.ok:
+            qdot = self._zero
+            culprit = order[0][0] if order else self.root
+            raised = [Raised.by(culprit, ERROR, origin=result)]  # instead of any other event
+            cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
+        self.robot.command(qdot)
+        self.last_result = result
+        if self.record:
+            errors: dict[str, float] = {}
+            for _skill, task in order:
+                errors.update(task.errors)
+            self.trace.append(self.time, self._path, cycle.state.q, qdot, cycle.wrench,
+                              errors, result)
+        return raised
+
+    def _dispatch_events(self, cycle: Cycle, raised: list[Raised]) -> None:
+        """Phase 6. Reads the cycle's events; changes the active skills (stopped,
+        started: run-to-completion, stale events dropped), the trace's events and the
+        priority order. An event that ends the root ends the run: zero velocity, the
+        final ``event`` and its ``cause``. A skill failing to start or stop ends it
+        with ``error`` (`_fail`)."""
+        try:
+            final = process_events(self.root, raised, cycle, self._record_event)
+        except Exception as err:  # noqa: BLE001 - a skill failed to start or stop
+            self._fail(err)
+            return
+        if final is not None:
+            assert self._last_raised is not None
+            self.cause = cause_of_event(self._last_raised, self.time)
+            self.robot.command(self._zero)
+            self.event = final
+            self.done = True
+
+    def _advance(self) -> None:
+        """Phase 7. Changes the robot (`wait_cycle`: one period of physics, paced if
+        asked), the cycle count and the loop's clock."""
+        self.robot.wait_cycle()
+        self.cycles += 1
+        self.time += self.dt
+
     def _record_event(self, raised: Raised) -> None:
         self._last_raised = raised
         self.trace.events.append((self.time, raised.skill.path, raised.event))
         self._order = None  # the active skills change: a new priority order
 
-    def _solve_weighted(self) -> Any:
+    def _solve_weighted(self) -> SolveResult:
         from ..control.stack import SolveResult
 
         assert self.weighted is not None
@@ -250,6 +326,7 @@ class Runner:
         self.event = ERROR
         self.done = True
 
+    # ------------------------------------------------------------------ control
     def refresh(self) -> None:
         """Re-read the parameters (after edits while paused): the spec is made again
         and the skills take its loops and tasks; scripts and monitors keep their state."""
@@ -269,7 +346,7 @@ class Runner:
             self.done = True
 
     def run(self, timeout: float = 30.0,
-            until: Callable[[Runner], bool] | None = None) -> RunResult:
+            until: Callable[[ControlLoop], bool] | None = None) -> RunResult:
         """Cycle until the root skill ends, `until` holds, or `timeout` s of robot time."""
         if self.cycle is None:
             self.start()
@@ -283,6 +360,8 @@ class Runner:
         return self.result()
 
     def result(self) -> RunResult:
+        """What ran so far: the final event and its cause, or why it has none (paused,
+        stopped, timed out); durations, the trace, the simulator's ground truth."""
         frames: dict[str, Any] = {}
         bodies: dict[str, Any] = {}
         max_wrench: dict[str, float] = {}
@@ -309,4 +388,3 @@ class Runner:
 def _pose(value: Any) -> dict[str, list[float]]:
     pos, quat = value
     return {"pos": [float(x) for x in pos], "quat": [float(x) for x in quat]}
-
