@@ -39,7 +39,9 @@ it makes the spec itself (and makes it again in `refresh`, after edits);
 
 What raised the final event (a monitor, the solver, a script's or skill's
 exception) is kept as `RunResult.cause`, with the file:line of its parameter
-(`workbench.execution.cause`).
+(`workbench.execution.cause`). The result's ground truth (frames, bodies, peak
+wrench) comes from the simulated world (`workbench.sim.world.World`, the
+robot's ``world``) when the robot has one.
 """
 
 from __future__ import annotations
@@ -361,15 +363,15 @@ class ControlLoop:
 
     def result(self) -> RunResult:
         """What ran so far: the final event and its cause, or why it has none (paused,
-        stopped, timed out); durations, the trace, the simulator's ground truth."""
+        stopped, timed out); durations, the trace, the world's ground truth."""
         frames: dict[str, Any] = {}
         bodies: dict[str, Any] = {}
         max_wrench: dict[str, float] = {}
-        truth = getattr(self.robot, "truth_frames", None)
-        if truth is not None:
-            frames = {k: _pose(v) for k, v in truth().items()}
-            bodies = {k: _pose(v) for k, v in self.robot.truth_bodies().items()}  # type: ignore[attr-defined]
-            max_wrench = dict(self.robot.max_wrench)  # type: ignore[attr-defined]
+        world = getattr(self.robot, "world", None)  # a simulated robot's World
+        if world is not None:
+            frames = {k: _pose(v) for k, v in world.truth_frames().items()}
+            bodies = {k: _pose(v) for k, v in world.truth_bodies().items()}
+            max_wrench = dict(world.max_wrench)
         message = self.cause.describe(self.event) if self.cause is not None else None
         status = "ended"
         if self.stopped_in is not None:

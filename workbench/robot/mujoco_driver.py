@@ -12,10 +12,13 @@ six values) and ``wrench_bias``, drawn once per cycle from a generator seeded
 with ``seed``: the same seed gives the same readings however often `read` is
 called.
 
-The simulation-only hooks of the world (pushes, grasps, scheduled inputs,
-ground truth, ``model``/``data``) are also reachable here under the names
-tests and reports use (``robot.apply_wrench``, ``robot.truth_frames``, …);
-they delegate to ``robot.world`` and are no part of `RobotInterface`.
+The simulation-only hooks of the world that tests, notebooks and benchmarks
+use (pushes, grasps, scheduled inputs, ground truth, ``model``/``data``) are
+also reachable here (``robot.apply_wrench``, ``robot.truth_frames``, …); they
+delegate to ``robot.world``, which has the rest (``realtime``, ``overruns``,
+the IO wiring seen from the devices' side, …), and are no part of
+`RobotInterface`. The control loop takes a run's ground truth from
+``robot.world`` itself.
 """
 
 from __future__ import annotations
@@ -131,7 +134,8 @@ class MujocoRobot(RobotInterface):
         self._sample_wrench()
 
     # ------------------------------------------------------------- the world's, by delegation
-    # Simulation only: the world's state and test hooks under the names callers use.
+    # Simulation only, for tests, notebooks and benchmarks: the world's state and test
+    # hooks they use on the robot; everything else is on ``robot.world``.
 
     @property
     def model(self) -> mujoco.MjModel:
@@ -152,49 +156,8 @@ class MujocoRobot(RobotInterface):
         return self.world.physics_timestep
 
     @property
-    def frames(self) -> list[str]:
-        return self.world.frames
-
-    @property
-    def bodies(self) -> list[str]:
-        return self.world.bodies
-
-    @property
     def peripherals(self) -> list[Peripheral]:
         return self.world.peripherals
-
-    def add_peripheral(self, peripheral: Peripheral) -> None:
-        self.world.add_peripheral(peripheral)
-
-    @property
-    def realtime(self) -> bool:
-        """Whether `wait_cycle` paces to the wall clock."""
-        return self.world.realtime
-
-    @realtime.setter
-    def realtime(self, value: bool) -> None:
-        self.world.realtime = value
-
-    @property
-    def overruns(self) -> int:
-        return self.world.overruns
-
-    @property
-    def auto_grasp(self) -> bool:
-        return self._gripper.auto_grasp
-
-    @auto_grasp.setter
-    def auto_grasp(self, value: bool) -> None:
-        self._gripper.auto_grasp = bool(value)
-
-    def set_input(self, name: str, value: bool) -> None:
-        self.world.set_input(name, value)
-
-    def read_input(self, name: str) -> bool:
-        return self.world.read_input(name)
-
-    def output_since(self, name: str) -> float | None:
-        return self.world.output_since(name)
 
     def schedule_input(self, name: str, value: bool, at_time: float) -> None:
         self.world.schedule_input(name, value, at_time)
@@ -202,9 +165,6 @@ class MujocoRobot(RobotInterface):
     def apply_wrench(self, body: str, force: Sequence[float],
                      torque: Sequence[float] = (0.0, 0.0, 0.0), duration: float = 0.1) -> None:
         self.world.apply_wrench(body, force, torque, duration)
-
-    def clear_wrenches(self) -> None:
-        self.world.clear_wrenches()
 
     @property
     def held(self) -> str | None:
