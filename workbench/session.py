@@ -27,6 +27,7 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 from .caller import caller_place
+from .coordination.events import ERROR, SUCCEEDED
 from .errors import WorkbenchError
 from .execution.control_loop import ControlLoop
 from .execution.result import RunResult
@@ -93,7 +94,6 @@ class Session:
         self.breakpoints: set[str] = set()
         self.paused_on: str | None = None
         self.observers: list[Callable[[ControlLoop], None]] = []
-        self._overrides: list[Any] = []
 
     # ------------------------------------------------------------- one run
     def run(self, skill: str | Parameter, timeout: float = 30.0,
@@ -230,11 +230,10 @@ def _did_you_mean(word: str, choices: Iterable[str]) -> str:
 def events_of(root: Any) -> set[str]:
     """Every event the skill tree can raise: its monitors' events, the statecharts'
     outcomes, ``succeeded`` and ``error``."""
-    out = {"succeeded", "error"}
+    out = {SUCCEEDED, ERROR}
     for skill in root.walk():
         out.update(m.event for m in skill.monitors if getattr(m, "event", None))
-        for extra in ("missed_event",):
-            out.update(getattr(m, extra) for m in skill.monitors if getattr(m, extra, None))
+        out.update(m.missed_event for m in skill.monitors if getattr(m, "missed_event", None))
         table = getattr(skill, "table", {})
         out.update(outcome for _t, outcome, _p in table.values() if outcome)
     return out
