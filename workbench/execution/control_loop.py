@@ -69,7 +69,8 @@ from ..model import Parameter
 from ..robot import RobotDescription, RobotInterface
 from ..spec import skill_spec
 from .cause import cause_of_event, cause_of_fault
-from .result import Cause, RunResult, Trace
+from .result import Cause, RunResult
+from .trace import Trace
 
 if TYPE_CHECKING:
     from ..control.stack import SolveResult

@@ -8,11 +8,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from .result import RunResult
+    from .trace import Trace
 
 
-def plot_run(result: RunResult, coordinates: list[str] | None = None,
-             ax: Any = None) -> Any:
+def plot_run(trace: Trace, event: str | None, sim_time: float,
+             coordinates: list[str] | None = None) -> Any:
     """Three stacked panels: task errors, force at the sensor, commanded q̇.
 
     Returns the matplotlib figure (shown inline in a notebook).
@@ -21,7 +21,6 @@ def plot_run(result: RunResult, coordinates: list[str] | None = None,
     """
     import matplotlib.pyplot as plt
 
-    trace = result.trace
     t = np.asarray(trace.time)
     names: list[str] = coordinates or sorted({c for e in trace.errors for c in e})
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 6))
@@ -44,7 +43,7 @@ def plot_run(result: RunResult, coordinates: list[str] | None = None,
         axes[0].annotate(f"{path.rsplit('.', 1)[-1]}: {event}", (when, 1.0),
                          xycoords=("data", "axes fraction"), rotation=90, va="top",
                          ha="right", fontsize="x-small", color="grey")
-    ended = result.event or "timeout"
-    fig.suptitle(f"run ended with {ended} after {result.sim_time:.2f} s")
+    ended = event or "timeout"
+    fig.suptitle(f"run ended with {ended} after {sim_time:.2f} s")
     fig.tight_layout()
     return fig

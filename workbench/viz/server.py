@@ -180,7 +180,10 @@ class MeshcatServer:
         except OSError as err:
             raise _taken(port or 0, "HTTP", err) from None
         self.port: int = self._http_sockets[0].getsockname()[1]
-        self._zmq_socket = zmq.Context.instance().socket(zmq.REP)
+        # A context of its own: terminating it in close() waits until the listening
+        # socket is really closed (zmq closes sockets on its I/O thread, later).
+        self._context = zmq.Context()
+        self._zmq_socket = self._context.socket(zmq.REP)
         self._zmq_socket.setsockopt(zmq.LINGER, 0)
         try:
             if zmq_port is None:
@@ -322,6 +325,7 @@ class MeshcatServer:
             sock.close()
         if not self._zmq_socket.closed:
             self._zmq_socket.close(linger=0)
+        self._context.term()
 
 
 def _connect(zmq_url: str, web_url: str) -> Visualizer:
