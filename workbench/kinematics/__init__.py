@@ -9,7 +9,7 @@
 - rpy.py: roll-pitch-yaw and its rate map, finite at pitch = +-90 deg.
 """
 
-from workbench.kinematics.chains import (
+from .chains import (
     CartesianChain,
     Chain,
     CylindricalChain,
@@ -17,9 +17,9 @@ from workbench.kinematics.chains import (
     PoseChain,
     SphericalChain,
 )
-from workbench.kinematics.frames import FrameTree
-from workbench.kinematics.loop import KinematicLoop, LoopState
-from workbench.kinematics.rpy import rpy_of, rpy_rate_map
+from .frames import FrameTree
+from .loop import KinematicLoop, LoopState
+from .rpy import rpy_of, rpy_rate_map
 
 __all__ = [
     "CartesianChain",

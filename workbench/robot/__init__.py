@@ -7,7 +7,7 @@ the MuJoCo one is `workbench.robot.mujoco_driver.MujocoRobot` (also
 ``wb.MujocoRobot``).
 """
 
-from workbench.robot.description import RobotDescription, robot_description
-from workbench.robot.interface import RobotInterface, RobotState
+from .description import RobotDescription, robot_description
+from .interface import RobotInterface, RobotState
 
 __all__ = ["RobotDescription", "RobotInterface", "RobotState", "robot_description"]

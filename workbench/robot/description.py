@@ -24,10 +24,10 @@ from functools import cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from workbench.errors import WorkbenchError
+from ..errors import WorkbenchError
 
 if TYPE_CHECKING:
-    from workbench.model import Parameter
+    from ..model import Parameter
 
 ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
 CORE_DIR = ROBOTS_DIR.parent / "skills" / "core"
@@ -129,7 +129,7 @@ def robot_dir(name: str) -> Path:
 @cache
 def robot_description(name: str) -> RobotDescription:
     """The description of robot `name` in ``robots/`` (read once per process)."""
-    from workbench.model import Library
+    from ..model import Library
 
     lib = Library().load(CORE_DIR, robot_dir(name) / "robot.xml")
     if "robot" not in lib:

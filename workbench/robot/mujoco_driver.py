@@ -29,11 +29,11 @@ from collections.abc import Iterable, Sequence
 import mujoco
 import numpy as np
 
-from workbench.errors import WorkbenchError
-from workbench.robot.description import RobotDescription
-from workbench.robot.interface import RobotInterface, RobotState
-from workbench.sim.peripherals import Peripheral, Pose
-from workbench.sim.world import World
+from ..errors import WorkbenchError
+from ..sim.peripherals import Peripheral, Pose
+from ..sim.world import World
+from .description import RobotDescription
+from .interface import RobotInterface, RobotState
 
 
 class MujocoRobot(RobotInterface):

@@ -2,8 +2,8 @@
 and its ground truth (world.py), the gripper's grasps (gripper.py) and the
 scripted devices on the robot's IO (peripherals.py)."""
 
-from workbench.sim.peripherals import DelayedInput, Peripheral, Screwdriver, default_peripherals
-from workbench.sim.scene import (
+from .peripherals import DelayedInput, Peripheral, Screwdriver, default_peripherals
+from .scene import (
     bodies,
     build_kinematic_model,
     build_plant,
@@ -16,7 +16,7 @@ from workbench.sim.scene import (
     taught_frames,
     tool_frames,
 )
-from workbench.sim.world import World
+from .world import World
 
 __all__ = [
     "DelayedInput", "Peripheral", "Screwdriver", "World", "bodies", "build_kinematic_model",

@@ -17,9 +17,9 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from workbench.errors import WorkbenchError
-from workbench.robot.description import RobotDescription
-from workbench.sim.scene import finger_joints
+from ..errors import WorkbenchError
+from ..robot.description import RobotDescription
+from .scene import finger_joints
 
 RELEASE_MARGIN = 0.001      # m of finger opening beyond the held width that releases a weld
 GRIPPER_STILL = 2e-3        # m/s: fingers slower than this are not moving

@@ -52,8 +52,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from workbench.errors import WorkbenchError
-from workbench.robot.description import (
+from ..errors import WorkbenchError
+from ..robot.description import (
     ROBOTS_DIR,
     RobotDescription,
     list_robots,

@@ -43,12 +43,12 @@ from collections.abc import Iterable, Sequence
 import mujoco
 import numpy as np
 
-from workbench.errors import WorkbenchError
-from workbench.kinematics.indices import contiguous
-from workbench.robot.description import RobotDescription, robot_description
-from workbench.sim.gripper import Gripper, add_grasp_welds
-from workbench.sim.peripherals import Peripheral, Pose, default_peripherals
-from workbench.sim.scene import (
+from ..errors import WorkbenchError
+from ..kinematics.indices import contiguous
+from ..robot.description import RobotDescription, robot_description
+from .gripper import Gripper, add_grasp_welds
+from .peripherals import Peripheral, Pose, default_peripherals
+from .scene import (
     HOME_KEY,
     Robot,
     bodies,
