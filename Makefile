@@ -1,11 +1,12 @@
 # Two commands a fresh machine needs (see README):
 #   make lab    set up, then JupyterLab on notebooks/ (127.0.0.1) with a headless demo beside it
 #   make test   set up, then the whole test suite
+# Not part of CI: make mutate [NAMES="mutant globs"] (mutation testing, ~75 min; scripts/mutate.sh)
 VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup lab test demo lint bench clean
+.PHONY: setup lab test demo lint bench mutate clean
 
 $(STAMP): pyproject.toml requirements.lock scripts/setup.sh
 	bash scripts/setup.sh $(VENV)
@@ -30,6 +31,10 @@ demo: $(STAMP)
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(PY) $$b || exit 1; done
+
+# mutation testing of model, coordination, control; installs mutmut into the venv if missing
+mutate: $(STAMP)
+	VENV=$(VENV) bash scripts/mutate.sh $(NAMES)
 
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
