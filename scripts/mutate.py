@@ -101,7 +101,7 @@ def _line_coverage(selection: list[str]) -> dict[str, tuple[set[int], set[int]] 
     for old in COVERAGE.glob(".coverage*"):
         old.unlink()
     rc = COVERAGE / "coveragerc"
-    sources = ",".join(str(p).removesuffix("*").rstrip("/") for p in config().only_mutate)
+    sources = ",".join(str(p) for p in config().source_paths)   # only_mutate may name files
     rc.write_text(f"[run]\nparallel = True\ndata_file = {(COVERAGE / '.coverage').resolve()}\n"
                   f"source = {sources}\n")
     env = dict(os.environ, COVERAGE_PROCESS_START=str(rc.resolve()))
