@@ -51,19 +51,22 @@ def robot_descriptor(name: str) -> Path:
     return path
 
 
-__all__ = ["load", "Library", "MujocoRobot", "Parameter", "Session", "WorkbenchError",
-           "robot_descriptor"]
+__all__ = ["load", "Library", "MujocoRobot", "Parameter", "Session", "Viewer",
+           "WorkbenchError", "robot_descriptor"]
 
 
 def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJoCo
     if name == "Session":
         from .session import Session
         return Session
+    if name == "Viewer":  # meshcat is imported only when a viewer is asked for
+        from .viz.viewer import Viewer
+        return Viewer
     if name == "MujocoRobot":
         from .robot.mujoco_driver import MujocoRobot
         return MujocoRobot
     if name in ("instantiate", "checks", "session", "kinematics", "control", "coordination",
-                "robot", "sim", "execution", "components"):
+                "robot", "sim", "execution", "components", "viz"):
         import importlib
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'workbench' has no attribute '{name}'")

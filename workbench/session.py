@@ -17,6 +17,12 @@ Step by step, with a breakpoint on an event, editing while paused::
 
 `overrides` apply edits for one run only (the library is as before afterwards):
 ``s.run("my_lin_motion", overrides={"my_lin_motion.offsets": 0.05})``.
+
+A viewer (``viewer=wb.Viewer()``, or ``s.viewer = v`` later) draws the scene
+at once and follows every run, step and resume (`workbench.viz.live`); every
+run is recorded, viewer or not (`workbench.viz.recording`), so that
+``result.replay(v)`` and ``result.save_html(path)`` play it back. Both are
+observers of the control loop: a run ends as it would without them.
 """
 
 from __future__ import annotations
@@ -48,13 +54,15 @@ class Session:
         method: the solver: ``hierarchical`` (strict priorities, DAQP, the default),
             ``sequential`` (a cascade of QPs) or ``weighted`` (the same tasks
             through one ``mink.solve_ik``, for comparison).
+        viewer: a `wb.Viewer` to draw the session in (also settable later).
         robot_options: passed to `MujocoRobot` (noise, bias, seed, peripherals).
     """
 
     def __init__(self, library: Library, scene: str = "tabletop", rate: float = 250.0,
                  perturb: dict[str, tuple[float, float, float]] | None = None,
                  realtime: bool = False, robot: str | None = None,
-                 method: str = "hierarchical", **robot_options: Any) -> None:
+                 method: str = "hierarchical", viewer: Any = None,
+                 **robot_options: Any) -> None:
         from .robot.description import RobotDescription
         from .robot.mujoco_driver import MujocoRobot
         from .sim.scene import build_kinematic_model, list_scenes
@@ -88,12 +96,70 @@ class Session:
                 raise
             raise WorkbenchError(err.message, where) from None
         self.tree = FrameTree(build_kinematic_model(description, scene), description.joints)
+        world = self.robot.world
+        self.tree.update(world.data.qpos[world.arm_qpos])  # posed as the robot stands
         self.method = method
         self.runner: ControlLoop | None = None
         """The control loop of the current (or last) run."""
         self.breakpoints: set[str] = set()
         self.paused_on: str | None = None
         self.observers: list[Callable[[ControlLoop], None]] = []
+        self._recorder: Any = None
+        self._viewer: Any = None
+        self._live: Any = None
+        if viewer is not None:
+            self._attach(viewer, where)
+
+    # ------------------------------------------------------------- the viewer
+    @property
+    def viewer(self) -> Any:
+        """The `wb.Viewer` the session draws in (None: none)."""
+        return self._viewer
+
+    @viewer.setter
+    def viewer(self, viewer: Any) -> None:
+        self._attach(viewer, caller_place())
+
+    def _attach(self, viewer: Any, where: str | None) -> None:
+        if viewer is None:
+            self._viewer = self._live = None
+            return
+        from .viz.live import LiveView
+        from .viz.viewer import Viewer
+
+        if not isinstance(viewer, Viewer):
+            raise WorkbenchError(f"viewer= takes a wb.Viewer(), not {viewer!r}", where)
+        world = self.robot.world
+        try:
+            viewer.attach(self._frame_names)
+            live = LiveView(viewer, world.model, world.data, self.tree, world.frames,
+                            self.robot.description.sensor_site)
+            live.show()
+            live.publish(self.runner)
+            live.flush()
+        except WorkbenchError as err:
+            raise WorkbenchError(err.message, err.where or where) from None
+        self._viewer, self._live = viewer, live
+
+    def _frame_names(self) -> set[str]:
+        """The frames a viewer may be asked to show: the tree's and those the current
+        skill's scripts make."""
+        names = set(self.tree.names())
+        if self.runner is not None:
+            names.update(self.runner.spec.made_frames())
+        return names
+
+    def _drawn(self, result: RunResult | None = None) -> RunResult | None:
+        """After run, resume, step or stop: the last frame recorded and drawn, and the
+        recording so far in the result."""
+        runner = self.runner
+        if runner is not None and self._recorder is not None:
+            self._recorder.record(runner)
+            if result is not None:
+                result.recording = self._recorder.recording.copy()
+        if self._live is not None:
+            self._live.publish(runner)
+        return result
 
     # ------------------------------------------------------------- one run
     def run(self, skill: str | Parameter, timeout: float = 30.0,
@@ -104,6 +170,7 @@ class Session:
             self.start(skill, reset=reset)
             assert self.runner is not None
             result = self.runner.run(timeout)
+            self._drawn(result)  # before the overrides are undone
         return result
 
     def start(self, skill: str | Parameter, breakpoints: Iterable[str] = (),
@@ -141,12 +208,26 @@ class Session:
             for name in reversed(self.tree.temporary_frames()):
                 self.tree.remove_frame(name)
         self.runner = runner
-        self.runner.observers.extend(self.observers)
+        self._watch(runner)
         self.breakpoints = wanted
         self.runner.start()
         self.paused_on = None
         self._paused_gen = self.library.generation
+        self._drawn()
         return self.runner
+
+    def _watch(self, runner: ControlLoop) -> None:
+        """The observers of a new run: the user's, the recorder, the viewer's."""
+        from .viz.recording import Recorder
+
+        world = self.robot.world
+        runner.observers.extend(self.observers)
+        self._recorder = Recorder(world.model, world.data, self.tree, world.frames,
+                                  self.robot.description.sensor_site)
+        runner.observers.append(self._recorder)
+        if self._live is not None:
+            self._live.show()  # drawn again if another session drew in the viewer since
+            runner.observers.append(self._live)
 
     def step(self, cycles: int = 1) -> str | None:
         """Run a number of cycles; returns the final event if the run ended."""
@@ -159,8 +240,10 @@ class Session:
         for _ in range(cycles):
             event = runner.step()
             if runner.done:
+                self._drawn()
                 return event
         self._paused_gen = self.library.generation
+        self._drawn()
         return None
 
     def resume(self, timeout: float = 30.0) -> RunResult:
@@ -184,6 +267,7 @@ class Session:
         self.paused_on = None
         result = runner.run(timeout, until=hit)
         self._paused_gen = self.library.generation
+        self._drawn(result)
         return result
 
     def _edited_since_pause(self) -> bool:
@@ -193,7 +277,9 @@ class Session:
         """Stop the running skill (scripts clean up) and return what ran."""
         runner = self._runner()
         runner.stop()
-        return runner.result()
+        result = self._drawn(runner.result())
+        assert result is not None
+        return result
 
     @property
     def active(self) -> str | None:

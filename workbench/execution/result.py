@@ -1,11 +1,13 @@
-"""What a run returns: the final event and what raised it, durations, and a per-cycle
-trace for plots."""
+"""What a run returns: the final event and what raised it, durations, a per-cycle
+trace for plots, and the recording that replays it in a viewer."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+from ..errors import WorkbenchError
 from .trace import Trace
 
 
@@ -62,7 +64,10 @@ class RunResult:
     the run timed out, was paused at a breakpoint, or was stopped (``status``
     says which: ``ended``, ``timed out``, ``paused``, ``stopped``). ``cause``
     says what raised the final event (None unless ended); ``message`` says it in
-    one line (or where the run timed out, paused or stopped)."""
+    one line (or where the run timed out, paused or stopped). ``recording``
+    holds the run's frames for `replay` and `save_html` (a
+    `workbench.viz.recording.Recording`, kept by the session; None for a loop
+    run without one)."""
 
     event: str | None
     sim_time: float
@@ -75,6 +80,7 @@ class RunResult:
     message: str | None = None
     status: str = "ended"
     cause: Cause | None = None
+    recording: Any = field(default=None, repr=False, compare=False)
 
     @property
     def realtime_factor(self) -> float:
@@ -84,6 +90,22 @@ class RunResult:
         """Task errors, force and q̇ over time with the events marked (a matplotlib figure)."""
         from .plot import plot_run
         return plot_run(self.trace, self.event, self.sim_time, coordinates)
+
+    def replay(self, viewer: Any) -> None:
+        """Play the run in `viewer` (a `wb.Viewer`) as an animation with its scrubber."""
+        self._recorded().replay(viewer)
+
+    def save_html(self, path: str | Path) -> Path:
+        """Write the replay as one self-contained HTML file (opens offline, fetches
+        nothing); returns its path."""
+        return self._recorded().save_html(path)
+
+    def _recorded(self) -> Any:
+        if self.recording is None:
+            from ..viz._place import user_place  # the caller of replay/save_html
+            raise WorkbenchError("this run was not recorded (run it in a wb.Session to "
+                                 "replay it)", user_place())
+        return self.recording
 
     def to_json(self) -> dict[str, Any]:
         """The ``workbench run --json`` object (DESIGN §11); a run that did not succeed

@@ -1,15 +1,28 @@
-"""The live 3D viewer (meshcat on 127.0.0.1) and self-contained HTML of a scene."""
+"""The live 3D viewer (meshcat on 127.0.0.1) and self-contained HTML of a scene.
 
+Imported lazily: a session records its runs (`workbench.viz.recording`)
+without importing meshcat, which only the viewer and the replay need.
+"""
+
+from __future__ import annotations
+
+import importlib
 import warnings
+from typing import Any
 
-with warnings.catch_warnings():  # meshcat 0.3.2 imports pyzmq's deprecated ioloop shim
-    warnings.simplefilter("ignore", DeprecationWarning)
-    import meshcat  # noqa: F401
+# meshcat 0.3.2 imports pyzmq's deprecated ioloop shim: not the user's concern
+warnings.filterwarnings("ignore", message="zmq.eventloop.ioloop is deprecated",
+                        category=DeprecationWarning)
 
-from workbench.viz.publisher import Publisher  # noqa: E402
-from workbench.viz.server import MeshcatServer, shared_server  # noqa: E402
-from workbench.viz.static import external_urls, static_html, write_static_html  # noqa: E402
-from workbench.viz.viewer import Viewer  # noqa: E402
+_EXPORTS = {"MeshcatServer": "server", "shared_server": "server", "Publisher": "publisher",
+            "Viewer": "viewer", "external_urls": "static", "static_html": "static",
+            "write_static_html": "static", "Recording": "recording"}
 
-__all__ = ["MeshcatServer", "Publisher", "Viewer", "external_urls", "shared_server",
-           "static_html", "write_static_html"]
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{module}"), name)

@@ -2,8 +2,10 @@
 
 The same rule as the package's caller place (``file:line``, ``In[5]:2`` in a
 notebook; none when the package itself made the call), starting from the
-first frame outside `workbench.viz`. Self-contained on purpose: it depends
-on no other module's private frame lists.
+first frame outside `workbench.viz` and the `RunResult` methods that forward
+to it (``result.replay(viewer)``, ``result.save_html(path)``).
+Self-contained on purpose: it depends on no other module's private frame
+lists.
 """
 
 from __future__ import annotations
@@ -13,12 +15,14 @@ import sys
 
 _VIZ = os.path.dirname(os.path.abspath(__file__)) + os.sep
 _PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__))) + os.sep
+_FORWARDING = (os.path.join(_PACKAGE, "execution", "result.py"),)
 
 
 def user_place() -> str | None:
     """file:line (or ``In[5]:2``) of the code that called the viewer's API."""
     frame = sys._getframe(1)
-    while frame is not None and frame.f_code.co_filename.startswith(_VIZ):
+    while frame is not None and (frame.f_code.co_filename.startswith(_VIZ)
+                                 or frame.f_code.co_filename in _FORWARDING):
         frame = frame.f_back  # type: ignore[assignment]
     if frame is None or frame.f_code.co_filename.startswith(_PACKAGE):
         return None

@@ -9,6 +9,12 @@ times per wall second; a path's latest value wins, so a slow viewer drops
 intermediate frames, never the last one. `due()` tells the loop when a
 snapshot would be sent soon, so it builds one only then.
 
+A snapshot may also carry new objects (``path → meshcat object``, e.g. a
+label whose text changed): they are lowered on the publishing thread, and
+each batch sets its objects first, then transforms, then properties.
+`send_batch` sends a list of commands in one round trip from the caller's
+thread (the set-up of a scene).
+
 Paths are those of ``vis[path]`` (under ``/meshcat``); one starting with
 ``/`` is absolute (``/Cameras/default/rotated/<object>``).
 """
@@ -17,15 +23,15 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 import numpy as np
 import umsgpack
 import zmq
 
-from workbench.errors import WorkbenchError
-from workbench.viz._place import user_place
+from ..errors import WorkbenchError
+from ._place import user_place
 
 RATE_HZ = 30.0
 _REQUEST_TIMEOUT_MS = 20_000
@@ -47,17 +53,60 @@ def _plain(value: Any) -> Any:
     return value
 
 
+_TRANSFORM_HEAD = b"\x83\xa4type\xadset_transform\xa4path"
+_MATRIX_KEY = b"\xa6matrix\xdc\x00\x10"  # "matrix": an array of 16
+_DOUBLES = np.dtype([("tag", "u1"), ("value", ">f8")])  # msgpack float 64: 0xcb, big-endian
+
+
+def _msgpack_str(text: bytes) -> bytes:
+    n = len(text)
+    if n < 32:
+        return bytes([0xA0 | n]) + text
+    if n < 256:
+        return b"\xd9" + bytes([n]) + text
+    if n < 65536:
+        return b"\xda" + n.to_bytes(2, "big") + text
+    return b"\xdb" + n.to_bytes(4, "big") + text
+
+
 def transform_command(path: str, matrix: np.ndarray) -> list[bytes]:
-    """The three zmq frames of a ``set_transform`` (the bytes meshcat's own sends)."""
-    data = umsgpack.packb({"type": "set_transform", "path": path,
-                           "matrix": matrix.T.ravel().tolist()})
-    return [b"set_transform", path.encode(), data]
+    """The three zmq frames of a ``set_transform`` (the bytes meshcat's own sends,
+    packed here without umsgpack's per-value Python: the publisher sends dozens a
+    frame)."""
+    encoded = path.encode()
+    values = np.empty(16, dtype=_DOUBLES)
+    values["tag"] = 0xCB
+    values["value"] = np.asarray(matrix, dtype=float).T.ravel()
+    data = _TRANSFORM_HEAD + _msgpack_str(encoded) + _MATRIX_KEY + values.tobytes()
+    return [b"set_transform", encoded, data]
 
 
 def property_command(path: str, key: str, value: Any) -> list[bytes]:
     data = umsgpack.packb({"type": "set_property", "path": path, "property": key.lower(),
                            "value": _plain(value)})
     return [b"set_property", path.encode(), data]
+
+
+def object_command(path: str, obj: Any) -> list[bytes]:
+    """A ``set_object`` of a meshcat object (anything with ``lower()``)."""
+    data = umsgpack.packb({"type": "set_object", "path": path, "object": obj.lower()})
+    return [b"set_object", path.encode(), data]
+
+
+def delete_command(path: str) -> list[bytes]:
+    return [b"delete", path.encode(), umsgpack.packb({"type": "delete", "path": path})]
+
+
+def send_batch(socket: zmq.Socket, commands: Iterable[list[bytes]]) -> None:
+    """Send commands (each the frames of one) in one ``batch`` round trip on a REQ
+    socket of the server (a ``meshcat.Visualizer``'s ``window.zmq_socket``)."""
+    frames = [b"batch"]
+    for command in commands:
+        frames += command
+    socket.send_multipart(frames)
+    reply = socket.recv()
+    if reply != b"ok":
+        raise WorkbenchError(f"the viewer refused a batch: {reply.decode('utf-8', 'replace')}")
 
 
 class Publisher:
@@ -70,6 +119,7 @@ class Publisher:
         self._cond = threading.Condition()
         self._transforms: dict[str, np.ndarray] = {}
         self._properties: dict[tuple[str, str], Any] = {}
+        self._objects: dict[str, Any] = {}
         self._next = 0.0  # monotonic time before which nothing is sent
         self._busy = False
         self._closed = False
@@ -91,12 +141,17 @@ class Publisher:
     def due(self) -> bool:
         """True when a snapshot handed over now would be sent at once (nothing
         pending, the last frame a period ago): build one only then."""
-        return (not self._transforms and not self._properties
+        return (not self._transforms and not self._properties and not self._objects
                 and time.monotonic() >= self._next)
 
+    def _pending(self) -> bool:
+        return bool(self._transforms or self._properties or self._objects)
+
     def submit(self, transforms: Mapping[str, Any] | None = None,
-               properties: Mapping[tuple[str, str], Any] | None = None) -> None:
-        """Hand over a snapshot (copied) and return at once."""
+               properties: Mapping[tuple[str, str], Any] | None = None,
+               objects: Mapping[str, Any] | None = None) -> None:
+        """Hand over a snapshot (copied; objects as given, lowered later) and return
+        at once."""
         copied = {}
         for path, matrix in (transforms or {}).items():
             m = np.array(matrix, dtype=float)
@@ -107,9 +162,10 @@ class Publisher:
         settings = {(absolute(p), k): _plain(v) for (p, k), v in (properties or {}).items()}
         with self._cond:
             self._check()
-            idle = not self._transforms and not self._properties
+            idle = not self._pending()
             self._transforms.update(copied)
             self._properties.update(settings)
+            self._objects.update({absolute(p): o for p, o in (objects or {}).items()})
             if idle:  # otherwise the thread is already on its way to send
                 self._cond.notify_all()
 
@@ -117,7 +173,7 @@ class Publisher:
         """Wait until everything handed over has reached the server (True) or `timeout`."""
         end = time.monotonic() + timeout
         with self._cond:
-            while (self._transforms or self._properties or self._busy) and self._error is None:
+            while (self._pending() or self._busy) and self._error is None:
                 left = end - time.monotonic()
                 if left <= 0 or self._closed:
                     return False
@@ -149,7 +205,7 @@ class Publisher:
         try:
             while True:
                 with self._cond:
-                    while not self._closed and not (self._transforms or self._properties):
+                    while not self._closed and not self._pending():
                         self._cond.wait()
                     if self._closed:
                         return
@@ -159,9 +215,12 @@ class Publisher:
                         continue
                     transforms, self._transforms = self._transforms, {}
                     properties, self._properties = self._properties, {}
+                    objects, self._objects = self._objects, {}
                     self._busy = True
                     self._next = time.monotonic() + self._period
                 frames = [b"batch"]
+                for path, obj in objects.items():
+                    frames += object_command(path, obj)
                 for path, matrix in transforms.items():
                     frames += transform_command(path, matrix)
                 for (path, key), value in properties.items():

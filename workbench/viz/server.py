@@ -47,9 +47,9 @@ from meshcat.servers.zmqserver import (
 from meshcat.visualizer import ViewerWindow
 from zmq.eventloop.zmqstream import ZMQStream
 
-from workbench.errors import WorkbenchError
-from workbench.viz._place import user_place
-from workbench.viz.publisher import Publisher
+from ..errors import WorkbenchError
+from ._place import user_place
+from .publisher import Publisher
 
 HOST = "127.0.0.1"
 # A command the browser never answers (or a dead server) must not hang a cell forever.
@@ -207,6 +207,8 @@ class MeshcatServer:
                                  where=user_place())
         self._visualizer = _connect(self._zmq_url, self._url)
         self._publisher = Publisher(self._zmq_url)
+        self.owner: object | None = None
+        """The drawing the scene shows now (`workbench.viz.live.LiveView` sets it)."""
         atexit.register(self.close)
 
     # -- what users read --------------------------------------------------

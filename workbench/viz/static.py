@@ -17,8 +17,8 @@ from meshcat.animation import Animation
 from meshcat.commands import SetAnimation
 from meshcat.servers.zmqserver import create_command
 
-from workbench.errors import WorkbenchError
-from workbench.viz._place import user_place
+from ..errors import WorkbenchError
+from ._place import user_place
 
 # A reference the browser would load: src/href attributes, import(), fetch(), CSS url().
 _EXTERNAL = re.compile(

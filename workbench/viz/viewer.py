@@ -10,19 +10,32 @@ raises `WorkbenchError`; the next ``Viewer()`` starts a fresh server.
 
 Drawing goes through `visualizer` (set-up: geometry, once) and `publisher`
 (the throttled snapshots of a running session).
+
+``frames`` says which frames a session draws: ``"active"`` (the default:
+those the active skills' loops use; every taught frame while nothing runs),
+``"all"`` (every taught frame, the temporary ones, those the loops use) or a
+list of names. Names are checked against the frames of the session the
+viewer is attached to (when set, or when attached): an unknown one is a
+`WorkbenchError` with close matches.
 """
 
 from __future__ import annotations
 
+import difflib
 import html
+from collections.abc import Callable, Collection, Sequence
 from pathlib import Path
 
 from meshcat import Visualizer
 from meshcat.animation import Animation
 
-from workbench.viz.publisher import Publisher
-from workbench.viz.server import MeshcatServer, shared_server
-from workbench.viz.static import write_static_html
+from ..errors import WorkbenchError
+from ._place import user_place
+from .publisher import Publisher
+from .server import MeshcatServer, shared_server
+from .static import write_static_html
+
+FRAME_SETTINGS = ("active", "all")
 
 
 class Viewer:
@@ -34,9 +47,32 @@ class Viewer:
     True
     """
 
-    def __init__(self, port: int | None = None, *, height: int = 400) -> None:
+    def __init__(self, port: int | None = None, *, frames: str | Sequence[str] = "active",
+                 height: int = 400) -> None:
+        self._known: Callable[[], Collection[str]] | None = None
+        self._frames = _setting(frames)
         self._server = shared_server(port)
         self.height = height
+
+    @property
+    def frames(self) -> str | tuple[str, ...]:
+        """Which frames show: ``"active"``, ``"all"`` or a tuple of names (module doc)."""
+        return self._frames
+
+    @frames.setter
+    def frames(self, value: str | Sequence[str]) -> None:
+        setting = _setting(value)
+        if self._known is not None:
+            check_frames(setting, self._known())
+        self._frames = setting
+
+    def attach(self, known: Callable[[], Collection[str]]) -> None:
+        """A session draws here: `known` gives its frame names (checked now, and at
+        every change of `frames`). Raises `WorkbenchError` if closed or a listed
+        frame is unknown."""
+        self._server.url  # noqa: B018 - raises once closed
+        check_frames(self._frames, known())
+        self._known = known
 
     @property
     def server(self) -> MeshcatServer:
@@ -89,3 +125,30 @@ class Viewer:
 
     def __repr__(self) -> str:
         return "<Viewer (closed)>" if self.closed else f"<Viewer {self._server.url}>"
+
+
+def _setting(value: str | Sequence[str]) -> str | tuple[str, ...]:
+    if isinstance(value, str):
+        if value not in FRAME_SETTINGS:
+            near = difflib.get_close_matches(value, FRAME_SETTINGS, n=1)
+            hint = f" (did you mean '{near[0]}'?)" if near else ""
+            raise WorkbenchError(f"frames = {value!r}{hint}: give 'active', 'all' or a list "
+                                 "of frame names", where=user_place())
+        return value
+    names = tuple(value)
+    bad = [n for n in names if not isinstance(n, str)]
+    if bad:
+        raise WorkbenchError(f"frames: {bad[0]!r} is not a frame name", where=user_place())
+    return names
+
+
+def check_frames(setting: str | tuple[str, ...], known: Collection[str]) -> None:
+    """Raise `WorkbenchError` naming the first listed frame that is not in `known`."""
+    if isinstance(setting, str):
+        return
+    for name in setting:
+        if name not in known:
+            near = difflib.get_close_matches(name, list(known), n=3)
+            hint = (f" (did you mean {', '.join(map(repr, near))}?)" if near
+                    else f"; frames: {', '.join(sorted(known)[:12])}")
+            raise WorkbenchError(f"unknown frame '{name}' to show{hint}", where=user_place())
