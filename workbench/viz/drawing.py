@@ -92,6 +92,7 @@ class Drawing:
         self._moving_paths = [node("bodies", b.name) for b in self.moving]
         self.center = np.zeros(3)
         self.radius = 1.0
+        self.view = view_axes(np.array([3.0, 0.0, 1.0]), self.center)  # set by setup
         self._reset()
 
     def _reset(self) -> None:
@@ -125,6 +126,7 @@ class Drawing:
             self._visible[node("wrench", part)] = False
         distance = 1.0 * self.radius / np.tan(np.radians(FOV_DEG / 2))
         x, y, z = distance * VIEW_DIRECTION / np.linalg.norm(VIEW_DIRECTION)
+        self.view = view_axes(self.center + (x, y, z), self.center)
         out.append(transform_command("/Cameras/default", np.eye(4)))
         camera = "/Cameras/default/rotated/<object>"
         out.append(property_command(camera, "position", [x, z, -y]))  # three.js y-up axes
@@ -212,7 +214,7 @@ class Drawing:
     def _overlay(self, overlay: Overlay, frames: Sequence[str], poses: dict[str, np.ndarray],
                  props: dict[tuple[str, str], Any], objects: dict[str, Any]) -> None:
         shown: set[str] = set()
-        tags: list[tuple[str, np.ndarray]] = []  # label node, the point it names
+        tags: list[tuple[str, np.ndarray, float]] = []  # label node, the point it names, width
         for name in frames:
             path, tag = node("frames", name), node("frame_labels", name)
             if not self._made(path):
@@ -220,7 +222,7 @@ class Drawing:
             if not self._made(tag):
                 objects[tag] = shapes.label(name, FRAME_LABEL)
             poses[path] = overlay.frames[name]
-            tags.append((tag, overlay.frames[name][:3, 3]))
+            tags.append((tag, overlay.frames[name][:3, 3], shapes.label_width(name, FRAME_LABEL)))
             shown.update((path, tag))
         for k, (robot, feature) in enumerate(overlay.loops):
             for side, points, color in (("robot", robot, ROBOT_PATH_COLOR),
@@ -239,10 +241,12 @@ class Drawing:
             if not self._made(tag):
                 objects[tag] = shapes.label(f"{name} (target)", TARGET_LABEL)
             poses[path] = matrix
-            tags.append((tag, matrix[:3, 3]))
+            tags.append((tag, matrix[:3, 3],
+                         shapes.label_width(f"{name} (target)", TARGET_LABEL)))
             shown.update((path, tag))
-        for tag, at in zip((t for t, _ in tags), label_places([p for _, p in tags]),
-                           strict=True):
+        places = label_places([(p, w, TARGET_LABEL if "target" in t else FRAME_LABEL)
+                               for t, p, w in tags], self.view)
+        for (tag, _p, _w), at in zip(tags, places, strict=True):
             poses[tag] = _translation(at)
         text = overlay.path or "idle"
         path = self._labels.setdefault(text, node("labels", str(len(self._labels))))
@@ -270,20 +274,40 @@ class Drawing:
                 poses[path + "/head"] = head
 
 
-def label_places(points: Sequence[np.ndarray], lift: float = 0.035, step: float = 0.04,
-                 width: float = 0.2) -> list[np.ndarray]:
-    """Where the labels of `points` go: `lift` m above each, raised by `step` while
-    it would cover a label placed before (closer than `step` in height and `width`
-    across), so that the labels of frames that coincide (a tool at its target)
-    stay readable."""
-    placed: list[np.ndarray] = []
-    for p in points:
-        at = np.asarray(p, dtype=float) + [0.0, 0.0, lift]
-        while any(abs(at[2] - q[2]) < step and np.linalg.norm(at[:2] - q[:2]) < width
-                  for q in placed):
+def view_axes(eye: np.ndarray, center: np.ndarray) -> np.ndarray:
+    """The camera at `eye` looking at `center`: rows eye, forward, right, up."""
+    forward = (center - eye) / np.linalg.norm(center - eye)
+    right = np.cross(forward, (0.0, 0.0, 1.0))
+    right /= np.linalg.norm(right)
+    return np.array([eye, forward, right, np.cross(right, forward)])
+
+
+def label_places(labels: Sequence[tuple[np.ndarray, float, float]], view: np.ndarray,
+                 lift: float = 0.035, step: float = 0.01) -> list[np.ndarray]:
+    """Where labels (the point each names, its width and height, m) go: `lift` m
+    above the point, raised by `step` while it would cover a label placed before,
+    seen by the camera `view` (`view_axes`). Frames that coincide (a tool at its
+    target) keep readable labels, in the default view."""
+    eye, forward, right, up = view
+
+    def box(at: np.ndarray, width: float, height: float) -> tuple[float, float, float, float]:
+        d = at - eye
+        depth = float(d @ forward)
+        return float(d @ right) / depth, float(d @ up) / depth, width / depth, height / depth
+
+    placed: list[tuple[float, float, float, float]] = []
+    out = []
+    for point, width, height in labels:
+        at = np.asarray(point, dtype=float) + [0.0, 0.0, lift]
+        for _ in range(200):  # 2 m at most
+            x, y, w, h = box(at, width, height)
+            if not any(abs(x - x2) < (w + w2) / 2 and abs(y - y2) < 1.1 * (h + h2) / 2
+                       for x2, y2, w2, h2 in placed):
+                break
             at[2] += step
-        placed.append(at)
-    return placed
+        placed.append(box(at, width, height))
+        out.append(at)
+    return out
 
 
 def _abs(path: str) -> str:

@@ -126,6 +126,11 @@ class _Tracks:
             self._track(path, "scale", "vector3").set_property(frame, scale.tolist())
 
     def visible(self, path: str, t: float, shown: bool) -> None:
+        """`path` shown (or hidden) from `t` on; before its first change it was the
+        other way (a track holds its first key's value before it)."""
+        tracks = self.clips.get(path, {})
+        if "visible" not in tracks and t > 0:
+            self._track(path, "visible", "bool").set_property(0.0, not shown)
         self._track(path, "visible", "bool").set_property(t * self.fps, shown)
 
     def animation(self, duration: float) -> Animation:

@@ -165,7 +165,7 @@ def _flat(color: int, opacity: float = 1.0) -> g.MeshBasicMaterial:
     return g.MeshBasicMaterial(color=color, opacity=opacity)
 
 
-def triad(length: float = 0.08, radius: float = 0.0025,
+def triad(length: float = 0.09, radius: float = 0.0035,
           colors: tuple[int, int, int] = AXIS_COLORS) -> list[tuple[str, Placed]]:
     """Three coloured rods along x, y, z (named ``x``, ``y``, ``z``); lines would be
     one pixel wide in WebGL."""
@@ -200,6 +200,12 @@ def label(text: str, height: float = 0.03, offset: tuple[float, float, float] = 
                               depthTest=False, sizeAttenuation=True)
     matrix = _translate(*offset) @ np.diag([height * w / h, height, 1.0, 1.0])
     return Sprite(material, matrix)
+
+
+def label_width(text: str, height: float) -> float:
+    """The width (m) of the label of `text` drawn `height` m tall."""
+    _png, (w, h) = label_png(text)
+    return height * w / h
 
 
 @lru_cache(maxsize=512)
