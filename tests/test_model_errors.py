@@ -3,6 +3,7 @@ it points (the caller's own line), and that nothing is left half-done (issue 8).
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import sys
@@ -132,6 +133,17 @@ def test_clone_of_an_unknown_prototype_suggests_the_near_one(listings: wb.Librar
     assert err.value.message == "unknown prototype 'lin_motoin' (did you mean 'lin_motion'?)"
     assert err.value.where == raised_at(err)
     assert "mine" not in listings
+
+
+def test_a_call_reaching_the_api_through_a_library_names_the_users_line(
+        listings: wb.Library) -> None:
+    # singledispatch's wrapper is pure-Python standard library: its frame lies between
+    # this line and the API, as a widget's callback or a test tool's wrapper would
+    clone = functools.singledispatch(listings.clone)
+    with pytest.raises(wb.WorkbenchError) as err:
+        clone("mine", "lin_motoin")
+    assert "functools" not in (err.value.where or "")
+    assert err.value.where == raised_at(err)
 
 
 def test_an_unknown_member_in_a_clone_names_the_callers_line(listings: wb.Library) -> None:

@@ -3,7 +3,9 @@
 An edit, a clone, an unknown name or a session's arguments given in Python
 are errors at the user's own line (``my_script.py:12``, ``In[5]:2`` in a
 notebook), not deep inside the package. The frames of the API a user calls
-are skipped; when the package itself made the call (the command line,
+are skipped, and so are those of installed libraries and the standard library
+(a call that reaches the API through a library — a widget's callback, a
+test tool's wrapper — is still the user's); when the package itself made the call (the command line,
 validation, a running skill's components) there is no Python caller to name,
 and its errors carry the DSL's places instead.
 """
@@ -13,6 +15,7 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
+import sysconfig
 from pathlib import Path
 
 # As code objects name their files (not resolved: a symlinked checkout still matches).
@@ -24,6 +27,9 @@ _API = tuple(str(_PACKAGE / f) for f in (
     "__init__.py", "caller.py", "session.py", "model/library.py", "model/parameter.py",
     "model/view.py", "model/explain.py", "model/edits.py", "model/history.py",
 )) + (contextlib.__file__,)
+# Installed libraries and the standard library: never the user's own line.
+_LIBRARIES = tuple(sorted({os.path.join(sysconfig.get_paths()[k], "") for k in
+                           ("stdlib", "platstdlib", "purelib", "platlib")}))
 
 
 def caller_place() -> str | None:
@@ -33,7 +39,8 @@ def caller_place() -> str | None:
     a running skill's components): its errors carry the DSL's places instead.
     """
     frame = sys._getframe(1)
-    while frame is not None and frame.f_code.co_filename in _API:
+    while frame is not None and (frame.f_code.co_filename in _API
+                                 or frame.f_code.co_filename.startswith(_LIBRARIES)):
         frame = frame.f_back  # type: ignore[assignment]
     if frame is None:
         return None
