@@ -94,11 +94,7 @@ WRENCH = np.array([1.0, 2.0, -1.0, 0.1, 0.2, -0.5])  # fx fy fz tx ty tz at the 
 
 @pytest.mark.parametrize("skill, force_axes", [
     ("mixed", "z"), ("force_first", "x"), ("two_forces", "xy"),
-    pytest.param("two_forces_apart", "xz", marks=pytest.mark.xfail(
-        strict=True, raises=TypeError,
-        reason="bug: a force controller assigned non-adjacent coordinates (x, z of x, y, z) "
-               "fails building the task: range(k)[rows] with an index array in "
-               "Task._setup (a TypeError out of Session.run and `workbench run`)"))])
+    ("two_forces_apart", "xz")])
 def test_only_the_force_controllers_coordinates_track_a_force(
         library: wb.Library, tree: FrameTree, skill: str, force_axes: str) -> None:
     task, actual = task_of(library, tree, skill)

@@ -151,7 +151,7 @@ class Task(mink.Task):
             if rows:
                 self._groups.append((contiguous(sorted(rows)), controller))
         force_rows = [i for rows, c in self._groups if c.quantity == "force"
-                      for i in range(k)[rows]]
+                      for i in np.arange(k)[rows].tolist()]
         self._force_rows = np.array(sorted(force_rows), dtype=int)
         self._force_components = np.array(
             [wrench_component(coordinates[i]) for i in self._force_rows], dtype=int)
