@@ -5,8 +5,14 @@ is part of it is not loaded twice — then (``check``, ``show``) the robot's
 descriptor, then the given files. Problems print as ``file:line: error:
 message`` (or ``error: message`` naming the flag), one a line, never a
 traceback; bad input exits 2. ``run`` exits 0 only when the skill ended with
-``succeeded``, 1 otherwise, and then prints what raised the event, at the
-file:line of its parameter.
+``succeeded``, 1 otherwise (a timeout, any other event), and then prints what
+raised the event, at the file:line of its parameter; Ctrl-C during a run
+exits 130.
+
+``run --viz`` opens the meshcat viewer (127.0.0.1, a free port), prints its
+URL, runs paced to real time and keeps the viewer open after the run until
+Ctrl-C (or SIGTERM), then closes it; the exit code is still the run's.
+``run --html OUT.html`` writes the run's replay as one self-contained page.
 """
 
 from __future__ import annotations
@@ -14,14 +20,19 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import signal
 import sys
+import time
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 from . import SKILLS, robot_descriptor
 from .dsl.values import is_basic
 from .errors import Problems, WorkbenchError
 from .model import Library, Parameter
+
+if TYPE_CHECKING:
+    from .execution.result import RunResult
 
 
 def _one_file(file: str) -> None:
@@ -222,24 +233,81 @@ def cmd_run(args: argparse.Namespace) -> int:
     _one_file(args.file)
     lib = _library([args.file], args.robot)
     view = _skill(lib, args.file, args.skill, runnable=True)
+    html = _html_target(args.html)
     from .session import Session
 
+    viewer = None
     if args.viz:
-        print("warning: --viz: the viewer is not available in this version", file=sys.stderr)
-    session = Session(lib, scene=args.scene, rate=args.rate, perturb=perturb)
-    result = session.run(view, timeout=args.timeout)
-    if args.json:
-        print(json.dumps(result.to_json()))
+        from .viz import Viewer
+
+        viewer = Viewer()
+        # with --json, stdout holds the one JSON object only
+        print(f"viewer: {viewer.url}", file=sys.stderr if args.json else sys.stdout,
+              flush=True)
+    try:
+        # watched: paced to the wall clock, so the robot moves at its real speed
+        session = Session(lib, scene=args.scene, rate=args.rate, perturb=perturb,
+                          realtime=viewer is not None, viewer=viewer)
+        result = session.run(view, timeout=args.timeout)
+        _report(view, result, args.json)
+        if html is not None:
+            result.save_html(html)
+            print(f"wrote the run's replay to {html}", file=sys.stderr)
+        code = _exit_code(result)
+        if viewer is not None:
+            _wait_for_interrupt(f"the viewer stays open at {viewer.url}: Ctrl-C closes it")
+        return code
+    finally:
+        if viewer is not None:
+            viewer.close()
+
+
+def _html_target(path: str | None) -> Path | None:
+    """The --html file, checked before the run (a write error afterwards still exits 2)."""
+    if path is None:
+        return None
+    out = Path(path)
+    if out.is_dir():
+        raise WorkbenchError(f"--html {path}: is a folder; name the file to write")
+    if not out.parent.is_dir():
+        raise WorkbenchError(f"--html {path}: folder {out.parent} does not exist")
+    return out
+
+
+def _report(view: Parameter, result: RunResult, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(result.to_json()), flush=True)
     else:
         ended = f"ended with '{result.event}'" if result.event else result.status
         print(f"{view.id}: {ended} after {result.sim_time:.3f} s ({result.cycles} cycles, "
               f"{result.realtime_factor:.1f}x real time); peak force "
-              f"{result.max_wrench.get('force', 0.0):.1f} N")
+              f"{result.max_wrench.get('force', 0.0):.1f} N", flush=True)
+
+
+def _exit_code(result: RunResult) -> int:
     if result.event == "succeeded":
         return 0
     # what raised the event, at its parameter's file:line (or where it timed out)
     print(result.message or f"ended with '{result.event}'", file=sys.stderr)
     return 1
+
+
+def _wait_for_interrupt(message: str) -> None:
+    """Say `message`, then wait until Ctrl-C (SIGINT) or SIGTERM: both end the wait
+    the same way, so the viewer is closed either way."""
+    def stop(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        # said inside the try: a Ctrl-C as soon as it shows still ends only the wait
+        print(message, file=sys.stderr, flush=True)
+        while True:
+            time.sleep(3600)  # a signal interrupts the sleep
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -261,7 +329,10 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--timeout", type=float, default=60.0, metavar="S")
     r.add_argument("--perturb", action="append", default=[], metavar="BODY=dx,dy,dz")
     r.add_argument("--json", action="store_true")
-    r.add_argument("--viz", action="store_true")
+    r.add_argument("--viz", action="store_true",
+                   help="watch it in the meshcat viewer (paced to real time; Ctrl-C closes)")
+    r.add_argument("--html", metavar="OUT.html",
+                   help="write the run's replay as one self-contained HTML file")
     r.set_defaults(func=cmd_run)
     c = sub.add_parser("check", help="load, resolve every reference, static checks")
     c.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
@@ -291,6 +362,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+    except KeyboardInterrupt:  # Ctrl-C before the run ended
+        print("interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":
