@@ -122,12 +122,10 @@ def test_an_unknown_axis_is_refused_where_it_was_given(session: Session,
 
 def test_an_axis_listed_twice_is_refused_naming_the_task(session: Session) -> None:
     err = refused(session, "twice_listed")
-    assert err.message == "task 'tracking_task': a coordinate is listed twice"
+    assert err.message == "task 'tracking_task': coordinate 'z' is listed twice"
     assert err.where is not None
 
 
-@pytest.mark.xfail(strict=True, reason="bug: an axis listed twice is placed at the library's "
-                   "task (skills/library/cartesian.xml), not at the user's axes line")
 def test_an_axis_listed_twice_is_refused_where_the_axes_were_given(
         session: Session, skills_file: Path) -> None:
     assert refused(session, "twice_listed").where == at(skills_file, "z, z")

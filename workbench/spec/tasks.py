@@ -24,6 +24,7 @@ from ..control.task import Task, TaskSpec
 from ..errors import WorkbenchError
 from ..instantiate import implementation
 from ..model import Parameter, conventions
+from .loops import value_where
 
 
 def task_spec(param: Parameter, skill: Parameter, coordinates: tuple[str, ...]) -> TaskSpec:
@@ -45,7 +46,10 @@ def task_spec(param: Parameter, skill: Parameter, coordinates: tuple[str, ...]) 
             f"{param['coordinates'].path}: coordinate '{bad[0]}' is not a coordinate of "
             f"the loop ({', '.join(coordinates)})", param["coordinates"].where or param.where)
     if len(set(chosen)) != len(chosen):
-        raise WorkbenchError(f"task '{name}': a coordinate is listed twice", param.where)
+        twice = next(c for c in chosen if chosen.count(c) > 1)
+        raise WorkbenchError(  # where the coordinates were given (the user's axes, say)
+            f"task '{name}': coordinate '{twice}' is listed twice",
+            value_where(param["coordinates"]) or param["coordinates"].where or param.where)
     try:
         desired = conventions.desired_by_coordinate(skill, param)
     except WorkbenchError as err:
