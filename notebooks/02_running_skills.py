@@ -20,7 +20,8 @@
 #
 # 1. load the paper's usages of `lin_motion` and `approach` on the skill
 #    library, with a robot;
-# 2. open a **session** — one robot in one scene — and run a skill;
+# 2. open a **session** — one robot in one scene — with a 3D **viewer**
+#    beside it, and run a skill;
 # 3. read the result: the event it ended with, the time it took, where the
 #    tool ended up, and a plot of the run;
 # 4. run a sequence and see its sub-skills' events in the trace;
@@ -28,15 +29,18 @@
 # 6. change a value for one run only (`overrides`);
 # 7. push the robot while it holds a pose;
 # 8. run the same XML on another robot;
-# 9. look inside one control cycle: the priority stack's report.
+# 9. look inside one control cycle: the priority stack's report;
+# 10. replay a recorded run in the viewer, and save it as one HTML file.
 #
 # Run it top to bottom; each cell builds only on the cells above it.
 
 # %%
+import tempfile
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
+from IPython.display import display
 
 import workbench as wb
 
@@ -72,21 +76,39 @@ print(lib)
 print(lib["robot"]["name"].value, lib["my_lin_motion"].prototype, lib["my_approach"].prototype)
 
 # %% [markdown]
-# ## 2. A session
+# ## 2. A session, and a viewer
 #
 # A `Session` is one robot in one scene. The `tabletop` scene has two parts,
 # `component_1` and `component_2`, whose frames the skills name as targets;
 # `grip_point` is the frame between the gripper's fingers.
+#
+# First a **viewer**: a 3D view (meshcat) that runs in your browser. It shows
+# up as this cell's output; the link under it opens it in a tab of its own.
+# Its server listens on this machine only (127.0.0.1).
 
 # %%
-s = wb.Session(lib, scene="tabletop")
+v = wb.Viewer()
+display(v)
+
+# %% [markdown]
+# Give the viewer to the session, and it draws the robot, the parts on the
+# table and the taught frames (`component_1`, `grip_point`, …) at once.
+# From now on, every run of this session moves the robot in the viewer as it
+# runs. Open it in a browser tab beside the notebook (the link under it) to
+# watch while you go on, or scroll back up to it after a run.
+
+# %%
+s = wb.Session(lib, scene="tabletop", viewer=v)
 print(s)
 
 # %% [markdown]
 # ## 3. Run a skill, read the result
 #
 # `run` starts the skill and steps the control loop (250 Hz) until the skill
-# ends with an event, or the timeout. Headless, it runs faster than real time.
+# ends with an event, or the timeout. It runs faster than real time: the
+# viewer shows a few snapshots of it, at most 30 a second. (To watch the
+# robot at its real speed, make the session with `realtime=True`; section 10
+# replays a run at its own pace instead.)
 
 # %%
 result = s.run("my_lin_motion", timeout=TIMEOUT)
@@ -314,6 +336,49 @@ for level in result_ur.trace.levels(i):
 # %%
 for level in held.trace.levels(len(held.trace) // 2):
     print(level)
+
+# %% [markdown]
+# ## 10. Replay and share a run
+#
+# Every result records its run for the viewer (about 30 snapshots a second of
+# simulated time): the robot, the active skill, the wrench, the kinematic
+# loops. Which taught frames the viewer draws is up to you: `"active"` (the
+# default: those the running skills use), `"all"`, or a list of names. Keep
+# just the part and the tool:
+
+# %%
+v.frames = ["component_1", "grip_point"]
+print(v.frames)
+
+# %% [markdown]
+# Run the approach once more and replay it: the viewer plays the run at its
+# real speed. Its controls (*Open Controls*, top right of the viewer) hold an
+# *Animations* folder: play, pause, and a time scrubber to go back and forth
+# through the run.
+
+# %%
+result = s.run("my_approach", timeout=APPROACH_TIMEOUT)
+result.replay(v)
+print(result.event, round(result.sim_time, 3))
+
+# %% [markdown]
+# `save_html` writes the replay as one self-contained HTML file: the viewer
+# and the recorded run inside, nothing fetched from the network. Open it in
+# any browser, or send it to someone. (Here it goes to a temporary folder,
+# removed right after.)
+
+# %%
+with tempfile.TemporaryDirectory() as tmp:
+    out = result.save_html(Path(tmp) / "my_approach.html")
+    print(out.name, f"{out.stat().st_size / 1e6:.1f} MB")
+
+# %% [markdown]
+# Close the viewer when you are done: its server stops and its port is
+# freed. (Ending the kernel closes it too.)
+
+# %%
+v.close()
+print(v)
 
 # %% [markdown]
 # ## Where next
