@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from .errors import Problems, WorkbenchError
 from .instantiate import implementation_class
-from .model import Library, Parameter, conventions
+from .model import Library, Parameter, children_of, conventions, walk
 from .model.validate import missing_required
 
 
@@ -36,23 +36,19 @@ class Warning_:
 def static_problems(lib: Library, ids: list[str]) -> list[WorkbenchError]:
     """Errors in the given top-level parameters that a run would meet."""
     report = Problems()
-
     for name in ids:
-        stack: list[Parameter] = [lib[name]]
-        while stack:
-            v = stack.pop()
-            try:
-                if v.is_reference:
-                    continue
-                if len(v.meta["implementation"]):
-                    implementation_class(v)
-                if v.is_a("skill"):
-                    _check_skill(v)
-                if v.kind in ("dictionary", "list", "nested"):
-                    stack.extend(reversed(list(v)))
-            except WorkbenchError as err:
-                report.add(err)
+        for _ in walk(lib[name], _checked_children, report):
+            pass  # the checks run as each view's children are listed
     return report.items
+
+
+def _checked_children(view: Parameter) -> list[Parameter]:
+    """A view's checks, then its children: a failing check skips the view's subtree."""
+    if len(view.meta["implementation"]):
+        implementation_class(view)
+    if view.is_a("skill"):
+        _check_skill(view)
+    return children_of(view)
 
 
 def _check_skill(skill: Parameter) -> None:

@@ -11,6 +11,8 @@ every reference reachable from every top-level parameter.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ..dsl.node import CLONE, MEMBER, NESTED_SLOT, REFERENCE, TYPE, Node
 from ..dsl.values import is_basic
 from ..errors import Problems, WorkbenchError
@@ -18,6 +20,7 @@ from . import inheritance as inh
 from .parameter import Parameter
 from .restrictions import violation
 from .view import Owner
+from .walk import walk
 
 
 def validate(lib: Owner, ids: list[str]) -> list[WorkbenchError]:
@@ -214,7 +217,13 @@ def _holds_references(lib: Owner, chain: inh.Chain, memo: dict[int, bool]) -> bo
     Values were parsed when loaded; a subtree without references has nothing
     left to resolve, so the strict check need not walk it.
     """
-    return any(_node_refs(lib, layer, memo) for layer in chain)
+    for layer in chain:  # the memo is read inline (asked for every view entered)
+        found = memo.get(id(layer))
+        if found is None:
+            found = _node_refs(lib, layer, memo)
+        if found:
+            return True
+    return False
 
 
 def _node_refs(lib: Owner, node: Node, memo: dict[int, bool]) -> bool:
@@ -227,7 +236,9 @@ def _node_refs(lib: Owner, node: Node, memo: dict[int, bool]) -> bool:
     for e in node.entries:
         if found:
             break
-        found = _node_refs(lib, e, memo)
+        found = memo.get(id(e))
+        if found is None:
+            found = _node_refs(lib, e, memo)
         if not found and e.proto is not None and e.proto in lib.definitions:
             found = _holds_references(lib, lib.definitions.chain(e.proto, e), memo)
     memo[key] = found
@@ -237,53 +248,70 @@ def _node_refs(lib: Owner, node: Node, memo: dict[int, bool]) -> bool:
 def check_references(lib: Owner, ids: list[str]) -> list[WorkbenchError]:
     """Resolve every reference reachable from the given top-level parameters."""
     found = Problems()
-    memo: dict[int, bool] = {}
-    gc = lib.definitions.chain
+    below = _unresolved_below(lib, found)
     for name in ids:
         view = lib.get(name)
         if not isinstance(view, Parameter):
             continue
-        stack: list[Parameter] = [view]
-        while stack:
-            v = stack.pop()
+        for v in walk(view, below, found):
             try:
-                if v.is_reference:
-                    v.resolved()
-                    continue
-                chain = v.layers()
-                if not _holds_references(lib, chain, memo):
-                    continue
-                kind = inh.kind_of(chain)
-                if kind == "dictionary":
-                    for k in reversed(inh.dict_keys(chain)):
-                        sub = inh.dict_child(chain, k, gc)
-                        if sub is None:
-                            continue
-                        node = inh.decisive(sub)
-                        sub_kind = inh.kind_of(sub)
-                        if (node is None or node.ref is None) and sub_kind is not None \
-                                and is_basic(sub_kind):
-                            continue  # a plain value: parsed when it was loaded or set
-                        stack.append(v.child_from(k, sub))
-                elif kind == "nested":
-                    content = v.content
-                    declared = v.meta["type"].value
-                    if content is not None and declared and not content.is_a(declared):
-                        raise WorkbenchError(
-                            f"nested {v.path} must hold a {declared}, but it holds "
-                            f"{content.resolved().path} (a {content.prototype})",
-                            content.where if content.is_reference else v.where)
-                    stack.extend(reversed(list(v)))
-                elif kind == "list":
-                    items = v.list_items()
-                    for i in range(len(items) - 1, -1, -1):
-                        it = items[i]
-                        stack.append(v.child_from(it.id if it.id is not None else i, it.chain))
-                elif kind is not None:
-                    v.value  # noqa: B018 - parse errors surface here
+                v.resolved()  # a reference, every hop (the walk does not enter it); else itself
             except WorkbenchError as err:
                 found.add(err)
     return found.items
+
+
+def _unresolved_below(lib: Owner, found: Problems) -> Callable[[Parameter], list[Parameter]]:
+    """The strict check's `children`: only what may hold a reference is entered (values
+    were parsed when loaded); a nested's declared type is checked here, so an error
+    stops the descent."""
+    memo: dict[int, bool] = {}
+    gc = lib.definitions.chain
+
+    def below(v: Parameter) -> list[Parameter]:
+        chain = v.layers()
+        if not _holds_references(lib, chain, memo):
+            return []
+        kind = inh.kind_of(chain)
+        if kind == "dictionary":
+            kids: list[Parameter] = []
+            broken: WorkbenchError | None = None
+            for k in inh.dict_keys(chain):
+                try:
+                    sub = inh.dict_child(chain, k, gc)
+                except WorkbenchError as err:
+                    # as the check always went (it read the keys last first): the last
+                    # key whose chain cannot be read is reported, the keys before it skipped
+                    broken, kids = err, []
+                    continue
+                if sub is None:
+                    continue
+                node = inh.decisive(sub)
+                if node is None or node.ref is None:
+                    sub_kind = inh.kind_of(sub)
+                    if sub_kind is not None and is_basic(sub_kind):
+                        continue  # a plain value: parsed when it was loaded or set
+                kids.append(v.child_from(k, sub))
+            if broken is not None:
+                found.add(broken)
+            return kids
+        if kind == "nested":
+            content = v.content
+            declared = v.meta["type"].value
+            if content is not None and declared and not content.is_a(declared):
+                raise WorkbenchError(
+                    f"nested {v.path} must hold a {declared}, but it holds "
+                    f"{content.resolved().path} (a {content.prototype})",
+                    content.where if content.is_reference else v.where)
+            return list(v)
+        if kind == "list":
+            return [v.child_from(it.id if it.id is not None else i, it.chain)
+                    for i, it in enumerate(v.list_items())]
+        if kind is not None:
+            v.value  # noqa: B018 - parse errors surface here
+        return []
+
+    return below
 
 
 def missing_required(view: Parameter) -> list[WorkbenchError]:
@@ -295,23 +323,20 @@ def missing_required(view: Parameter) -> list[WorkbenchError]:
     that holds the parameter (the user's clone), naming where it was declared.
     """
     problems: list[WorkbenchError] = []
-    stack: list[Parameter] = [view]
-    while stack:
-        v = stack.pop()
+    for v in walk(view):
         if v.is_reference:
             continue
         kind = inh.kind_of(v.layers())
-        if kind in ("dictionary", "list", "nested"):
-            stack.extend(reversed(list(v)))
-        elif kind is not None:
-            meta = v.meta
-            if not (meta["restrictions"]["required"].value
-                    or meta["visibility"].value == "required"):
-                continue
-            if v.value is None:
-                problems.append(WorkbenchError(
-                    f"'{v.path}' is required but undefined (declared at {v.where})",
-                    _owner_where(v)))
+        if kind is None or kind in ("dictionary", "list", "nested"):
+            continue  # only basic values are required
+        meta = v.meta
+        if not (meta["restrictions"]["required"].value
+                or meta["visibility"].value == "required"):
+            continue
+        if v.value is None:
+            problems.append(WorkbenchError(
+                f"'{v.path}' is required but undefined (declared at {v.where})",
+                _owner_where(v)))
     return problems
 
 
