@@ -18,8 +18,9 @@ from tests.conftest import DATA
 from workbench.errors import WorkbenchError
 from workbench.execution.control_loop import ControlLoop
 from workbench.viz import Viewer, external_urls
+from workbench.viz.drawing import label_places, view_axes
 from workbench.viz.overlay import capture
-from workbench.viz.shapes import hex_color, label_png
+from workbench.viz.shapes import geom_objects, hex_color, label_png
 
 HERE = os.path.relpath(__file__)
 
@@ -255,6 +256,20 @@ def test_a_push_on_the_tool_shows_as_a_force_arrow_at_the_sensor(session, viewer
     assert abs(direction[2]) > 0.9  # the push was vertical: the sensor's axes are turned
 
 
+def test_labels_of_frames_that_coincide_are_stacked_not_overlapping(session, viewer):
+    stepped(session, "my_lin_motion", 5)
+    labels = [transform(viewer, f"frame_labels/{n}")[:3, 3]
+              for n in ("grip_point", "panda_flange", "component_1", "panda_link0")]
+    at = session.tree.world("grip_point")[1]
+    assert labels[0][:2] == pytest.approx(at[:2]) and labels[0][2] > at[2]
+    view = label_places([(np.zeros(3), 0.2, 0.03), (np.zeros(3), 0.2, 0.03),
+                         (np.array([1.0, -1.0, 0.0]), 0.2, 0.03)],
+                        view_axes(np.array([2.0, 0.0, 1.0]), np.zeros(3)))
+    assert view[0][2] == pytest.approx(0.035)  # above its point
+    assert view[1][2] - view[0][2] >= 0.03  # the same point: one label over the other
+    assert view[2][2] == pytest.approx(0.035)  # far off to the side: left where it is
+
+
 def test_the_label_shows_the_active_skill_path(session, viewer):
     stepped(session, "my_approach", 300)
     active = session.active
@@ -274,6 +289,39 @@ def test_the_camera_frames_the_workcell_from_close_by(session, viewer):
     # the camera looks at meshcat's origin: the scene is shifted to put the workcell there
     shift = np.array(umsgpack.unpackb(tree["meshcat"]["workbench"].transform)["matrix"])[12:15]
     assert 0.1 < -shift[0] < 0.6 and 0.0 < -shift[2] < 0.6  # the robot's base is not the centre
+
+
+SHAPES = """<mujoco><asset><mesh name="tetra" vertex="0 0 0  0.1 0 0  0 0.1 0  0 0 0.1"/></asset>
+<worldbody><body name="b" pos="0 0 1">
+  <geom name="box" type="box" size="0.1 0.2 0.3" rgba="1 0 0 1"/>
+  <geom name="cylinder" type="cylinder" size="0.05 0.2" pos="0.5 0 0" rgba="0 1 0 0.5"/>
+  <geom name="capsule" type="capsule" size="0.05 0.2"/>
+  <geom name="ellipsoid" type="ellipsoid" size="0.1 0.2 0.3"/>
+  <geom name="mesh" type="mesh" mesh="tetra"/>
+  <geom name="hidden" type="sphere" size="0.1" group="3"/>
+  <geom name="clear" type="sphere" size="0.1" rgba="1 1 1 0"/>
+</body></worldbody></mujoco>"""
+
+
+def test_each_kind_of_geom_is_drawn_with_its_size_and_placement():
+    model = mujoco.MjModel.from_xml_string(SHAPES)
+
+    def drawn(name: str) -> list:
+        return geom_objects(model, model.geom(name).id)
+
+    [box] = drawn("box")
+    assert [box.geometry.lengths[i] for i in range(3)] == pytest.approx([0.2, 0.4, 0.6])
+    [cylinder] = drawn("cylinder")  # meshcat's runs along y: turned onto the geom's z
+    assert (cylinder.geometry.height, cylinder.geometry.radiusTop) == pytest.approx((0.4, 0.05))
+    assert cylinder.matrix[:3, 1] == pytest.approx([0, 0, 1]) and cylinder.matrix[0, 3] == 0.5
+    assert cylinder.material.opacity == 0.5 and cylinder.material.color == 0x00FF00
+    shaft, top, bottom = drawn("capsule")  # a cylinder and two end spheres
+    assert (top.matrix[2, 3], bottom.matrix[2, 3]) == pytest.approx((0.2, -0.2))
+    [ellipsoid] = drawn("ellipsoid")  # a unit sphere, scaled
+    assert np.linalg.norm(ellipsoid.matrix[:3, :3], axis=0) == pytest.approx([0.1, 0.2, 0.3])
+    [mesh] = drawn("mesh")  # from the compiled mesh's own vertices and faces
+    assert mesh.geometry.vertices.shape == (4, 3) and mesh.geometry.faces.shape == (4, 3)
+    assert drawn("hidden") == [] and drawn("clear") == []  # collision group, invisible
 
 
 # -- which frames show ------------------------------------------------------------
@@ -352,6 +400,13 @@ def test_two_sessions_share_a_viewer_which_shows_the_last_one_run(lib, viewer):
     assert scene_node(viewer, "bodies/component_1") is not None
     assert scene_node(viewer, "bodies/peg") is None
     assert pegs.viewer is table.viewer
+    table.start("my_approach")
+    again = wb.Session(pegs.library, scene="peg_in_hole", viewer=viewer)  # drawn over it
+    table.step(100)  # a session not shown does not draw into the other's scene
+    assert viewer.publisher.flush()
+    link = again.robot.world.model.body("panda_link4").id
+    assert transform(viewer, "bodies/panda_link4")[:3, 3] == pytest.approx(
+        again.robot.world.data.xpos[link])
 
 
 def test_a_cell_run_again_reuses_the_kernels_viewer(lib, viewer):
@@ -429,6 +484,13 @@ def test_replay_plays_the_run_as_a_scrubbable_animation(lib, viewer):
     assert len(labels) >= 3  # a label per active path, shown in turn
     assert all(".visible" in {t["name"] for t in c["tracks"]} for c in labels)
     assert command["options"]["play"] is True
+    for path, clip in clips.items():  # a track holds its first key before it: key it at 0
+        for track in clip["tracks"]:
+            if track["name"] == ".visible":
+                assert track["keys"][0]["time"] == 0.0, path
+    flange = {t["name"]: t for t in clips["frame_labels/panda_flange"]["tracks"]}[".visible"]
+    assert [k["value"] for k in flange["keys"]][0] is True  # shown while the loop runs...
+    assert [k["value"] for k in flange["keys"]][-1] is False  # ...hidden once it ended
 
 
 def test_save_html_writes_one_self_contained_page_and_leaves_no_server(lib, tmp_path):

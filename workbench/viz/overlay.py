@@ -11,14 +11,19 @@ tared wrench at the sensor in world axes, and the active skill path. It
 reads the controller's frame tree as the loop left it (posed at the q the
 cycle read); it changes nothing.
 
-An `Overlay` is plain arrays (world frame, metres): a recording keeps them,
-a viewer turns them into scene commands (`workbench.viz.drawing`).
+An `Overlay` holds what was read as plain arrays (world frame, metres): the
+poses of the frames it names (copied), the frame names of each loop, each
+task's desired values. What is drawn from them (4×4 frames, loop polylines,
+target poses) is computed when first asked for: a recording keeps thirty
+overlays a simulated second of every run and draws few of them.
 """
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Iterable
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -26,26 +31,61 @@ import pinocchio as pin
 
 from ..kinematics import CylindricalChain, FrameTree, PoseChain, SphericalChain
 
+Pose = tuple[np.ndarray, np.ndarray]  # rotation (3×3), origin (3,), world frame
+_FIXED: weakref.WeakKeyDictionary[FrameTree, dict[str, Pose]] = weakref.WeakKeyDictionary()
+"""Per frame tree, the poses of its model frames welded to the world (they never move)."""
+
 
 @dataclass(frozen=True)
+class _TargetOf:
+    """A task's target as read: the chain it drives, the loop's names of the chain's
+    coordinates, the task's coordinates and desired values, those force-controlled."""
+
+    name: str
+    chain: PoseChain
+    names: tuple[str, ...]
+    coordinates: tuple[str, ...]
+    desired: np.ndarray
+    forced: frozenset[str]
+
+
 class Overlay:
     """One picture's frames, loops, targets, wrench and active path (world frame)."""
 
-    time: float
-    path: str
-    """The active skill path (``""`` when nothing runs)."""
-    frames: dict[str, np.ndarray]
-    """Frame name → 4×4 world pose: taught and temporary frames, those the loops use."""
-    used: frozenset[str]
-    """The frames the active skills' loops name."""
-    temporary: tuple[str, ...]
-    """The temporary frames (of running scripts) there are."""
-    loops: tuple[tuple[np.ndarray, np.ndarray], ...]
-    """Per active loop: the robot path's points (k, 3) and the feature path's (m, 3)."""
-    targets: tuple[tuple[str, np.ndarray], ...]
-    """Per active task with a Cartesian target: its name and the target's 4×4."""
-    wrench: np.ndarray | None
-    """Sensor origin, force (N) and torque (Nm) in world axes, (9,); None before a run."""
+    def __init__(self, time: float, path: str, poses: dict[str, Pose], used: frozenset[str],
+                 temporary: tuple[str, ...], shown: tuple[str, ...],
+                 loops: tuple[tuple[tuple[str, ...], tuple[str, ...]], ...],
+                 targets: tuple[_TargetOf, ...], wrench: np.ndarray | None) -> None:
+        self.time = time
+        self.path = path
+        """The active skill path (``""`` when nothing runs)."""
+        self.used = used
+        """The frames the active skills' loops name."""
+        self.temporary = temporary
+        """The temporary frames (of running scripts) there are."""
+        self.wrench = wrench
+        """Sensor origin, force (N) and torque (Nm) in world axes, (9,); None before a run."""
+        self._poses = poses
+        self._shown = shown
+        self._loops = loops
+        self._targets = targets
+
+    @cached_property
+    def frames(self) -> dict[str, np.ndarray]:
+        """Frame name → 4×4 world pose: taught and temporary frames, those the loops use."""
+        return {n: _matrix(*self._poses[n]) for n in self._shown}
+
+    @cached_property
+    def loops(self) -> tuple[tuple[np.ndarray, np.ndarray], ...]:
+        """Per active loop: the robot path's points (k, 3) and the feature path's (m, 3)."""
+        return tuple((np.array([self._poses[n][1] for n in robot]),
+                      np.array([self._poses[n][1] for n in feature]))
+                     for robot, feature in self._loops)
+
+    @cached_property
+    def targets(self) -> tuple[tuple[str, np.ndarray], ...]:
+        """Per active task with a Cartesian target: its name and the target's 4×4."""
+        return tuple((t.name, _target(self._poses, t)) for t in self._targets)
 
 
 def active_skills(root: Any) -> list[Any]:
@@ -68,36 +108,37 @@ def capture(tree: FrameTree, root: Any, *, time: float, taught: Iterable[str],
     `sensor`); `extra` names frames to include whether used or not.
     """
     skills = active_skills(root)
-    poses: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-
-    def world(name: str) -> tuple[np.ndarray, np.ndarray]:
-        pose = poses.get(name)
-        if pose is None:
-            pose = poses[name] = tree.world(name)
-        return pose
-
-    loops: list[tuple[np.ndarray, np.ndarray]] = []
-    targets: list[tuple[str, np.ndarray]] = []
+    loops: list[tuple[tuple[str, ...], tuple[str, ...]]] = []
+    targets: list[_TargetOf] = []
     used: set[str] = set()
     for skill in skills:
         plan = _plan(skill, tree)
         used.update(plan.used)
-        for robot, feature in plan.loops:
-            loops.append((np.array([world(n)[1] for n in robot]),
-                          np.array([world(n)[1] for n in feature])))
+        loops.extend(lp for lp in plan.loops if all(n in tree for n in lp[0] + lp[1]))
         for name, task, chain, names, forced in plan.targets:
-            targets.append((name, _target(tree, world, task, chain, names, forced)))
+            targets.append(_TargetOf(name, chain, names, task.coordinates, task.desired.copy(),
+                                     forced))
     temporary = tuple(tree.temporary_frames())
-    frames = {n: _matrix(*world(n))
-              for n in dict.fromkeys([*taught, *temporary, *used, *extra]) if n in tree}
+    shown = tuple(n for n in dict.fromkeys([*taught, *temporary, *used, *extra]) if n in tree)
+    needed = set(shown) | {t.chain.base for t in targets} | {t.chain.tip for t in targets}
+    fixed = _FIXED.setdefault(tree, {})
+    poses = {}
+    for name in needed:
+        pose = fixed.get(name)
+        if pose is None:
+            rotation, origin = tree.world(name)
+            pose = (rotation.copy(), origin.copy())  # model frames' are views
+            if name not in temporary and tree.is_fixed(name):
+                fixed[name] = pose  # welded to the world: read once
+        poses[name] = pose
     arrows = None
     if wrench is not None and sensor is not None and sensor in tree:
-        rotation, origin = world(sensor)
+        rotation, origin = tree.world(sensor)
         w = np.asarray(wrench, dtype=float)
         arrows = np.concatenate([origin, rotation @ w[:3], rotation @ w[3:]])
     path = root.active_path() if skills else ""
-    return Overlay(time, path, frames, frozenset(used), temporary, tuple(loops), tuple(targets),
-                   arrows)
+    return Overlay(time, path, poses, frozenset(used), temporary, shown, tuple(loops),
+                   tuple(targets), arrows)
 
 
 @dataclass(frozen=True)
@@ -170,7 +211,9 @@ def task_target(tree: FrameTree, task: Any, spec: Any) -> np.ndarray | None:
     forced = _force_coordinates(spec)
     if not any(c in found[1] and c not in forced for c in task.coordinates):
         return None
-    return _target(tree, tree.world, task, *found, forced)
+    chain, names = found
+    poses = {n: tree.world(n) for n in (chain.base, chain.tip)}
+    return _target(poses, _TargetOf("", chain, names, task.coordinates, task.desired, forced))
 
 
 def _target_chain(tree: FrameTree, task: Any) -> tuple[PoseChain, tuple[str, ...]] | None:
@@ -187,16 +230,15 @@ def _target_chain(tree: FrameTree, task: Any) -> tuple[PoseChain, tuple[str, ...
     return chain, tuple(names)
 
 
-def _target(tree: FrameTree, world: Any, task: Any, chain: PoseChain, names: tuple[str, ...],
-            forced: frozenset[str]) -> np.ndarray:
-    rb, pb = world(chain.base)
-    rt, pt = world(chain.tip)
-    values = chain.coordinates_of(pin.SE3(rb.T @ rt, rb.T @ (pt - pb)))
-    for name, desired in zip(task.coordinates, task.desired, strict=False):
-        if name in names and name not in forced:
-            values[names.index(name)] = desired
+def _target(poses: dict[str, Pose], t: _TargetOf) -> np.ndarray:
+    rb, pb = poses[t.chain.base]
+    rt, pt = poses[t.chain.tip]
+    values = t.chain.coordinates_of(pin.SE3(rb.T @ rt, rb.T @ (pt - pb)))
+    for name, desired in zip(t.coordinates, t.desired, strict=False):
+        if name in t.names and name not in t.forced:
+            values[t.names.index(name)] = desired
     rotation = rb @ pin.rpy.rpyToMatrix(*values[3:6])
-    return _matrix(rotation, pb + rb @ _position(chain, values[:3]))
+    return _matrix(rotation, pb + rb @ _position(t.chain, values[:3]))
 
 
 def _chain_names(loop: Any, chain: Any, tree: FrameTree) -> list[str] | None:

@@ -13,7 +13,8 @@ A snapshot may also carry new objects (``path → meshcat object``, e.g. a
 label whose text changed): they are lowered on the publishing thread, and
 each batch sets its objects first, then transforms, then properties.
 `send_batch` sends a list of commands in one round trip from the caller's
-thread (the set-up of a scene).
+thread (the set-up of a scene). A batch is two zmq frames, ``batch`` and the
+commands' frames packed into one (`pack_batch`).
 
 Paths are those of ``vis[path]`` (under ``/meshcat``); one starting with
 ``/`` is absolute (``/Cameras/default/rotated/<object>``).
@@ -23,7 +24,8 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -69,16 +71,34 @@ def _msgpack_str(text: bytes) -> bytes:
     return b"\xdb" + n.to_bytes(4, "big") + text
 
 
+@lru_cache(maxsize=4096)
+def _transform_prefix(path: str) -> tuple[bytes, bytes]:
+    """A path's bytes, and a ``set_transform``'s bytes up to its 16 numbers."""
+    encoded = path.encode()
+    return encoded, _TRANSFORM_HEAD + _msgpack_str(encoded) + _MATRIX_KEY
+
+
 def transform_command(path: str, matrix: np.ndarray) -> list[bytes]:
     """The three zmq frames of a ``set_transform`` (the bytes meshcat's own sends,
     packed here without umsgpack's per-value Python: the publisher sends dozens a
     frame)."""
-    encoded = path.encode()
-    values = np.empty(16, dtype=_DOUBLES)
+    return transform_commands([(path, matrix)])
+
+
+def transform_commands(items: Sequence[tuple[str, np.ndarray]]) -> list[bytes]:
+    """The zmq frames of several ``set_transform``s, their numbers packed at once."""
+    if not items:
+        return []
+    values = np.empty((len(items), 16), dtype=_DOUBLES)
     values["tag"] = 0xCB
-    values["value"] = np.asarray(matrix, dtype=float).T.ravel()
-    data = _TRANSFORM_HEAD + _msgpack_str(encoded) + _MATRIX_KEY + values.tobytes()
-    return [b"set_transform", encoded, data]
+    values["value"] = np.stack([m for _, m in items]).transpose(0, 2, 1).reshape(-1, 16)
+    raw = values.tobytes()
+    size = 16 * _DOUBLES.itemsize
+    frames: list[bytes] = []
+    for i, (path, _m) in enumerate(items):
+        encoded, prefix = _transform_prefix(path)
+        frames += [b"set_transform", encoded, prefix + raw[i * size:(i + 1) * size]]
+    return frames
 
 
 def property_command(path: str, key: str, value: Any) -> list[bytes]:
@@ -97,13 +117,36 @@ def delete_command(path: str) -> list[bytes]:
     return [b"delete", path.encode(), umsgpack.packb({"type": "delete", "path": path})]
 
 
+def pack_batch(frames: list[bytes]) -> bytes:
+    """The commands' frames as one ``batch`` payload: each frame as its length (4
+    bytes, big-endian) and its bytes. One zmq frame, not three per command: pyzmq
+    sends a multipart message a frame at a time, in Python."""
+    out = bytearray()
+    for frame in frames:
+        out += len(frame).to_bytes(4, "big")
+        out += frame
+    return bytes(out)
+
+
+def unpack_batch(payload: bytes) -> list[bytes]:
+    """The frames `pack_batch` packed."""
+    frames = []
+    view = memoryview(payload)
+    i, end = 0, len(payload)
+    while i < end:
+        n = int.from_bytes(view[i:i + 4], "big")
+        frames.append(bytes(view[i + 4:i + 4 + n]))
+        i += 4 + n
+    return frames
+
+
 def send_batch(socket: zmq.Socket, commands: Iterable[list[bytes]]) -> None:
     """Send commands (each the frames of one) in one ``batch`` round trip on a REQ
     socket of the server (a ``meshcat.Visualizer``'s ``window.zmq_socket``)."""
-    frames = [b"batch"]
+    frames: list[bytes] = []
     for command in commands:
         frames += command
-    socket.send_multipart(frames)
+    socket.send_multipart([b"batch", pack_batch(frames)])
     reply = socket.recv()
     if reply != b"ok":
         raise WorkbenchError(f"the viewer refused a batch: {reply.decode('utf-8', 'replace')}")
@@ -154,7 +197,10 @@ class Publisher:
         at once."""
         copied = {}
         for path, matrix in (transforms or {}).items():
-            m = np.array(matrix, dtype=float)
+            if type(matrix) is np.ndarray and matrix.dtype == np.float64:
+                m = matrix.copy()  # the usual case (a drawing's), without conversion
+            else:
+                m = np.array(matrix, dtype=float)
             if m.shape != (4, 4):
                 raise WorkbenchError(f"the transform of '{path}' must be 4×4, not {m.shape}",
                                      where=user_place())
@@ -218,14 +264,13 @@ class Publisher:
                     objects, self._objects = self._objects, {}
                     self._busy = True
                     self._next = time.monotonic() + self._period
-                frames = [b"batch"]
+                frames: list[bytes] = []
                 for path, obj in objects.items():
                     frames += object_command(path, obj)
-                for path, matrix in transforms.items():
-                    frames += transform_command(path, matrix)
+                frames += transform_commands(list(transforms.items()))
                 for (path, key), value in properties.items():
                     frames += property_command(path, key, value)
-                sock.send_multipart(frames)
+                sock.send_multipart([b"batch", pack_batch(frames)])
                 reply = sock.recv()
                 if reply != b"ok":
                     raise RuntimeError(reply.decode("utf-8", "replace"))

@@ -11,8 +11,10 @@ HTTP socket bound to 127.0.0.1:
   the server with it, and `close()` (also run at exit) is a thread join;
 - ports are chosen by the OS (race-free) unless one is asked for; a port
   already taken is a `WorkbenchError` naming it;
-- the bridge also accepts ``batch``: several commands in one zmq round trip,
-  which is how `Publisher` sends a whole snapshot per frame.
+- the bridge also accepts ``batch``: several commands in one zmq round trip
+  (their frames packed into one, `workbench.viz.publisher.pack_batch`, or as
+  frames of their own), which is how `Publisher` sends a whole snapshot per
+  frame.
 
 `shared_server` keeps one server per kernel (per port asked for): every
 ``Visualizer()`` of meshcat would start a new one.
@@ -49,7 +51,7 @@ from zmq.eventloop.zmqstream import ZMQStream
 
 from ..errors import WorkbenchError
 from ._place import user_place
-from .publisher import Publisher
+from .publisher import Publisher, unpack_batch
 
 HOST = "127.0.0.1"
 # A command the browser never answers (or a dead server) must not hang a cell forever.
@@ -102,7 +104,7 @@ class _Bridge(ZMQWebSocketBridge):
         if frames[0] != b"batch":
             super().handle_zmq(frames)
             return
-        body = frames[1:]
+        body = unpack_batch(frames[1]) if len(frames) == 2 else frames[1:]
         if len(body) % 3:
             self.zmq_socket.send(b"error: a batch holds (type, path, data) triples")
             return
