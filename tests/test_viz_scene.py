@@ -384,6 +384,32 @@ def test_a_running_session_sends_at_most_30_frames_a_second_never_one_a_cycle(
     assert len(built) <= sent + 3 < result.cycles / 20  # snapshots only when a frame is due
 
 
+def test_a_viewer_set_while_a_run_is_paused_follows_the_rest_of_it(lib, viewer, monkeypatch):
+    from workbench.viz.live import LiveView
+
+    built = []
+    publish = LiveView.publish
+    monkeypatch.setattr(LiveView, "publish", lambda self, loop=None: (built.append(loop),
+                                                                      publish(self, loop)))
+    s = wb.Session(lib, scene="tabletop")
+    s.start("my_approach")
+    s.step(10)
+    s.viewer = viewer
+    s.step(200)
+    assert viewer.publisher.flush()
+    assert transform(viewer, "bodies/panda_link4")[:3, 3] == pytest.approx(
+        s.robot.world.data.xpos[s.robot.world.model.body("panda_link4").id])
+    during = len(built)
+    s.resume()
+    assert len(built) - during >= 2  # while it ran, not only once it ended
+    s.start("my_approach")
+    s.step(10)
+    s.viewer = None
+    during = len(built)
+    s.resume()
+    assert len(built) == during  # detached: nothing drawn
+
+
 def test_with_realtime_the_robot_moves_at_its_real_speed_in_the_viewer(lib, viewer):
     s = wb.Session(lib, scene="tabletop", realtime=True, viewer=viewer)
     result = s.run("my_approach", timeout=0.6)

@@ -122,7 +122,8 @@ class Session:
 
     def _attach(self, viewer: Any, where: str | None) -> None:
         if viewer is None:
-            self._viewer = self._live = None
+            self._follow(None)
+            self._viewer = None
             return
         from .viz.live import LiveView
         from .viz.viewer import Viewer
@@ -139,7 +140,18 @@ class Session:
             live.flush()
         except WorkbenchError as err:
             raise WorkbenchError(err.message, err.where or where) from None
-        self._viewer, self._live = viewer, live
+        self._follow(live)
+        self._viewer = viewer
+
+    def _follow(self, live: Any) -> None:
+        """`live` (or nothing) draws the current run from now on, in place of the
+        viewer drawing it so far (a viewer set while a run is paused follows it)."""
+        runner = self.runner
+        if runner is not None:
+            runner.observers = [o for o in runner.observers if o is not self._live]
+            if live is not None and not runner.done:
+                runner.observers.append(live)
+        self._live = live
 
     def _frame_names(self) -> set[str]:
         """The frames a viewer may be asked to show: the tree's and those the current
