@@ -26,10 +26,14 @@ _PACKAGE = Path(os.path.abspath(__file__)).parent
 _API = tuple(str(_PACKAGE / f) for f in (
     "__init__.py", "caller.py", "session.py", "model/library.py", "model/parameter.py",
     "model/view.py", "model/explain.py", "model/edits.py", "model/history.py",
+    "execution/result.py",  # result.replay(viewer), result.save_html(path) forward to viz
 )) + (contextlib.__file__,)
+# The viewer's modules are API as a whole (Viewer, its server, publisher, recording).
+_API_FOLDERS = (str(_PACKAGE / "viz") + os.sep,)
 # Installed libraries and the standard library: never the user's own line.
 _LIBRARIES = tuple(sorted({os.path.join(sysconfig.get_paths()[k], "") for k in
                            ("stdlib", "platstdlib", "purelib", "platlib")}))
+_SKIPPED = _API_FOLDERS + _LIBRARIES
 
 
 def caller_place() -> str | None:
@@ -40,7 +44,7 @@ def caller_place() -> str | None:
     """
     frame = sys._getframe(1)
     while frame is not None and (frame.f_code.co_filename in _API
-                                 or frame.f_code.co_filename.startswith(_LIBRARIES)):
+                                 or frame.f_code.co_filename.startswith(_SKIPPED)):
         frame = frame.f_back  # type: ignore[assignment]
     if frame is None:
         return None

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..caller import caller_place
 from ..errors import WorkbenchError
 from .trace import Trace
 
@@ -102,9 +103,8 @@ class RunResult:
 
     def _recorded(self) -> Any:
         if self.recording is None:
-            from ..viz._place import user_place  # the caller of replay/save_html
             raise WorkbenchError("this run was not recorded (run it in a wb.Session to "
-                                 "replay it)", user_place())
+                                 "replay it)", caller_place())
         return self.recording
 
     def to_json(self) -> dict[str, Any]:

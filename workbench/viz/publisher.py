@@ -32,8 +32,8 @@ import numpy as np
 import umsgpack
 import zmq
 
+from ..caller import caller_place
 from ..errors import WorkbenchError
-from ._place import user_place
 
 RATE_HZ = 30.0
 _REQUEST_TIMEOUT_MS = 20_000
@@ -203,7 +203,7 @@ class Publisher:
                 m = np.array(matrix, dtype=float)
             if m.shape != (4, 4):
                 raise WorkbenchError(f"the transform of '{path}' must be 4×4, not {m.shape}",
-                                     where=user_place())
+                                     where=caller_place())
             copied[absolute(path)] = m
         settings = {(absolute(p), k): _plain(v) for (p, k), v in (properties or {}).items()}
         with self._cond:
@@ -237,10 +237,10 @@ class Publisher:
     def _check(self) -> None:
         if self._closed:
             raise WorkbenchError("the viewer was closed; open a new one with wb.Viewer()",
-                                 where=user_place())
+                                 where=caller_place())
         if self._error is not None:
             raise WorkbenchError(f"the viewer stopped receiving updates: {self._error}",
-                                 where=user_place())
+                                 where=caller_place())
 
     def _run(self) -> None:
         sock = zmq.Context.instance().socket(zmq.REQ)

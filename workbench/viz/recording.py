@@ -21,8 +21,8 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from ..caller import caller_place
 from ..errors import WorkbenchError
-from ._place import user_place
 from .overlay import Overlay, capture
 
 FPS = 30.0
@@ -59,7 +59,7 @@ class Recording:
         """Draw the run in `viewer` and play it as a meshcat animation with its
         scrubber (the viewer's Animations controls). `frames` defaults to the
         viewer's setting."""
-        where = user_place()
+        where = caller_place()
         self._require_frames(where)
         from .replay import replay
 
@@ -69,7 +69,7 @@ class Recording:
     def save_html(self, path: str | Path, frames: str | Sequence[str] = "active") -> Path:
         """The replay as one self-contained HTML file (opens offline, fetches
         nothing); returns its path."""
-        self._require_frames(user_place())
+        self._require_frames(caller_place())
         from .replay import save_html
 
         return save_html(self, path, frames)

@@ -49,8 +49,8 @@ from meshcat.servers.zmqserver import (
 from meshcat.visualizer import ViewerWindow
 from zmq.eventloop.zmqstream import ZMQStream
 
+from ..caller import caller_place
 from ..errors import WorkbenchError
-from ._place import user_place
 from .publisher import Publisher, unpack_batch
 
 HOST = "127.0.0.1"
@@ -144,16 +144,16 @@ def _taken(port: int, what: str, err: Exception) -> WorkbenchError:
     if getattr(err, "errno", None) == errno.EADDRINUSE:
         return WorkbenchError(
             f"port {port} on {HOST} ({what}) is already taken by something else; "
-            "ask for another port, or none for a free one", where=user_place())
+            "ask for another port, or none for a free one", where=caller_place())
     return WorkbenchError(f"cannot listen on {HOST}:{port} ({what}): {err}",
-                          where=user_place())
+                          where=caller_place())
 
 
 def _check_port(port: int | None, what: str) -> None:
     if port is not None and (isinstance(port, bool) or not isinstance(port, int)
                              or not 1 <= port <= 65535):
         raise WorkbenchError(f"{what} port must be a whole number in 1..65535, got {port!r}",
-                             where=user_place())
+                             where=caller_place())
 
 
 class MeshcatServer:
@@ -206,7 +206,7 @@ class MeshcatServer:
             self._shutdown_thread()
             self._release_sockets()
             raise WorkbenchError(f"the meshcat server did not start: {self._failure}",
-                                 where=user_place())
+                                 where=caller_place())
         self._visualizer = _connect(self._zmq_url, self._url)
         self._publisher = Publisher(self._zmq_url)
         self.owner: object | None = None
@@ -269,7 +269,7 @@ class MeshcatServer:
     def _check_open(self) -> None:
         if self._closed:
             raise WorkbenchError("the viewer was closed; open a new one with wb.Viewer()",
-                                 where=user_place())
+                                 where=caller_place())
 
     def _serve(self) -> None:
         loop = asyncio.new_event_loop()

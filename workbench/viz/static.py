@@ -17,8 +17,8 @@ from meshcat.animation import Animation
 from meshcat.commands import SetAnimation
 from meshcat.servers.zmqserver import create_command
 
+from ..caller import caller_place
 from ..errors import WorkbenchError
-from ._place import user_place
 
 # A reference the browser would load: src/href attributes, import(), fetch(), CSS url().
 _EXTERNAL = re.compile(
@@ -56,10 +56,10 @@ def write_static_html(source: _HasStaticHtml, path: str | Path,
     found = external_urls(html)
     if found:  # would not open offline: meshcat's page changed under us
         raise WorkbenchError(f"the viewer page refers to {found[0]}; not written",
-                             where=user_place())
+                             where=caller_place())
     out = Path(path)
     try:
         out.write_text(html, encoding="utf-8")
     except OSError as err:
-        raise WorkbenchError(f"cannot write {out}: {err.strerror}", where=user_place()) from None
+        raise WorkbenchError(f"cannot write {out}: {err.strerror}", where=caller_place()) from None
     return out

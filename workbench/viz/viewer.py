@@ -29,8 +29,8 @@ from pathlib import Path
 from meshcat import Visualizer
 from meshcat.animation import Animation
 
+from ..caller import caller_place
 from ..errors import WorkbenchError
-from ._place import user_place
 from .publisher import Publisher
 from .server import MeshcatServer, shared_server
 from .static import write_static_html
@@ -133,12 +133,12 @@ def _setting(value: str | Sequence[str]) -> str | tuple[str, ...]:
             near = difflib.get_close_matches(value, FRAME_SETTINGS, n=1)
             hint = f" (did you mean '{near[0]}'?)" if near else ""
             raise WorkbenchError(f"frames = {value!r}{hint}: give 'active', 'all' or a list "
-                                 "of frame names", where=user_place())
+                                 "of frame names", where=caller_place())
         return value
     names = tuple(value)
     bad = [n for n in names if not isinstance(n, str)]
     if bad:
-        raise WorkbenchError(f"frames: {bad[0]!r} is not a frame name", where=user_place())
+        raise WorkbenchError(f"frames: {bad[0]!r} is not a frame name", where=caller_place())
     return names
 
 
@@ -151,4 +151,4 @@ def check_frames(setting: str | tuple[str, ...], known: Collection[str]) -> None
             near = difflib.get_close_matches(name, list(known), n=3)
             hint = (f" (did you mean {', '.join(map(repr, near))}?)" if near
                     else f"; frames: {', '.join(sorted(known)[:12])}")
-            raise WorkbenchError(f"unknown frame '{name}' to show{hint}", where=user_place())
+            raise WorkbenchError(f"unknown frame '{name}' to show{hint}", where=caller_place())
