@@ -10,32 +10,10 @@ import pytest
 import workbench as wb
 from workbench.control import JointTask, PositionController, Stack, WeightedSolver
 from workbench.kinematics import FrameTree
-from workbench.sim.scene import build_kinematic_model
 
 DT = 0.004
 
 
-@pytest.fixture(scope="module")
-def library() -> wb.Library:
-    return wb.load(library=True, robot="panda")
-
-
-@pytest.fixture(scope="module")
-def home(library: wb.Library) -> np.ndarray:
-    return np.asarray(library["robot"]["home"].value, dtype=float)
-
-
-@pytest.fixture
-def tree(library: wb.Library, home: np.ndarray) -> FrameTree:
-    tree = FrameTree(build_kinematic_model("panda", "tabletop"),
-                     library["robot"]["joints"].value)
-    tree.update(home)
-    return tree
-
-
-@pytest.fixture
-def stack(library: wb.Library, tree: FrameTree) -> Stack:
-    return Stack.from_robot(library["robot"], tree)
 
 
 def toward(tree: FrameTree, joint: str, target: float, name: str) -> JointTask:
