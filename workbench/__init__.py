@@ -52,7 +52,7 @@ def robot_descriptor(name: str) -> Path:
 
 
 __all__ = ["load", "Library", "MujocoRobot", "Parameter", "Session", "Viewer",
-           "WorkbenchError", "robot_descriptor"]
+           "WorkbenchError", "diagram", "panel", "robot_descriptor"]
 
 
 def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJoCo
@@ -62,11 +62,17 @@ def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJo
     if name == "Viewer":  # meshcat is imported only when a viewer is asked for
         from .viz.viewer import Viewer
         return Viewer
+    if name == "panel":  # ipywidgets only when a panel is asked for
+        from .widgets.panel import panel
+        return panel
+    if name == "diagram":  # graphviz only when a diagram is asked for
+        from .widgets.diagram import diagram
+        return diagram
     if name == "MujocoRobot":
         from .robot.mujoco_driver import MujocoRobot
         return MujocoRobot
     if name in ("instantiate", "checks", "session", "kinematics", "control", "coordination",
-                "robot", "sim", "execution", "components", "viz"):
+                "robot", "sim", "execution", "components", "viz", "widgets"):
         import importlib
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'workbench' has no attribute '{name}'")

@@ -349,7 +349,17 @@ def parser() -> argparse.ArgumentParser:
     e.add_argument("--skill")
     e.add_argument("-o", "--output", metavar="OUT.xml")
     e.set_defaults(func=cmd_export)
+    d = sub.add_parser("diagram", help="a sequence, concurrency or statechart skill as SVG")
+    d.add_argument("file", metavar="FILE.xml")
+    d.add_argument("--skill")
+    d.add_argument("-o", "--output", metavar="OUT.svg")
+    d.set_defaults(func=_cmd_diagram)
     return p
+
+
+def _cmd_diagram(args: argparse.Namespace) -> int:
+    from .cli_diagram import cmd_diagram  # graphviz only for this command
+    return cmd_diagram(args)
 
 
 def main(argv: list[str] | None = None) -> int:
