@@ -16,6 +16,12 @@ each batch sets its objects first, then transforms, then properties.
 thread (the set-up of a scene). A batch is two zmq frames, ``batch`` and the
 commands' frames packed into one (`pack_batch`).
 
+The publisher of an in-process server (`workbench.viz.server`) hands its
+batches to the server directly (`deliver`: a function of the commands'
+frames), not through zmq: no packing, no round trip, and the server's thread
+is woken only when a browser is connected to forward them to. Given a zmq
+address instead, it sends them as ``batch`` messages.
+
 Paths are those of ``vis[path]`` (under ``/meshcat``); one starting with
 ``/`` is absolute (``/Cameras/default/rotated/<object>``).
 """
@@ -24,7 +30,7 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from functools import lru_cache
 from typing import Any
 
@@ -156,8 +162,10 @@ class Publisher:
     """Sends the latest snapshot to a meshcat server from its own thread,
     at most `rate` batches per wall second; `submit` never waits for it."""
 
-    def __init__(self, zmq_url: str, rate: float = RATE_HZ) -> None:
-        self._zmq_url = zmq_url
+    def __init__(self, target: str | Callable[[list[bytes]], None],
+                 rate: float = RATE_HZ) -> None:
+        # a zmq address to send batches to, or the in-process server's `deliver`
+        self._target = target
         self._period = 1.0 / rate
         self._cond = threading.Condition()
         self._transforms: dict[str, np.ndarray] = {}
@@ -243,11 +251,15 @@ class Publisher:
                                  where=caller_place())
 
     def _run(self) -> None:
-        sock = zmq.Context.instance().socket(zmq.REQ)
-        sock.setsockopt(zmq.LINGER, 0)
-        sock.setsockopt(zmq.RCVTIMEO, _REQUEST_TIMEOUT_MS)
-        sock.setsockopt(zmq.SNDTIMEO, _REQUEST_TIMEOUT_MS)
-        sock.connect(self._zmq_url)
+        sock: zmq.Socket | None = None
+        deliver = self._target
+        if isinstance(deliver, str):
+            sock = zmq.Context.instance().socket(zmq.REQ)
+            sock.setsockopt(zmq.LINGER, 0)
+            sock.setsockopt(zmq.RCVTIMEO, _REQUEST_TIMEOUT_MS)
+            sock.setsockopt(zmq.SNDTIMEO, _REQUEST_TIMEOUT_MS)
+            sock.connect(deliver)
+            deliver = _sender(sock)
         try:
             while True:
                 with self._cond:
@@ -270,10 +282,7 @@ class Publisher:
                 frames += transform_commands(list(transforms.items()))
                 for (path, key), value in properties.items():
                     frames += property_command(path, key, value)
-                sock.send_multipart([b"batch", pack_batch(frames)])
-                reply = sock.recv()
-                if reply != b"ok":
-                    raise RuntimeError(reply.decode("utf-8", "replace"))
+                deliver(frames)
                 with self._cond:
                     self._busy = False
                     self.sent += 1
@@ -284,4 +293,15 @@ class Publisher:
                 self._busy = False
                 self._cond.notify_all()
         finally:
-            sock.close(linger=0)
+            if sock is not None:
+                sock.close(linger=0)
+
+
+def _sender(sock: zmq.Socket) -> Callable[[list[bytes]], None]:
+    """Delivery through a server's zmq socket: one ``batch`` round trip."""
+    def send(frames: list[bytes]) -> None:
+        sock.send_multipart([b"batch", pack_batch(frames)])
+        reply = sock.recv()
+        if reply != b"ok":
+            raise RuntimeError(reply.decode("utf-8", "replace"))
+    return send

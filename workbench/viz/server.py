@@ -64,8 +64,9 @@ class _QuietWebSocket(WebSocketHandler):
     a kernel lands in whichever cell runs then."""
 
     def open(self) -> None:
-        self.bridge.websocket_pool.add(self)
-        self.bridge.send_scene(self)
+        with self.bridge.lock:  # the scene as it is, then every change after it
+            self.bridge.websocket_pool.add(self)
+            self.bridge.send_scene(self)
 
     def on_message(self, message: Any) -> None:  # capture_image replies only
         with contextlib.suppress(Exception):
@@ -90,8 +91,11 @@ class _Bridge(ZMQWebSocketBridge):
         self.zmq_url = zmq_socket.getsockopt_string(zmq.LAST_ENDPOINT)
         self.web_url = web_url
         self.tree = SceneTree()
-        self.batches = 0  # batch messages handled (the publisher's frames)
+        self.batches = 0  # batches applied (the publisher's frames)
         self.ioloop = tornado.ioloop.IOLoop.current()
+        # The publisher's thread applies its batches too (`deliver`): the tree and the
+        # pool of browsers change under this lock only.
+        self.lock = threading.RLock()
 
     def make_app(self) -> tornado.web.Application:
         return tornado.web.Application([
@@ -101,28 +105,47 @@ class _Bridge(ZMQWebSocketBridge):
         ], log_function=lambda handler: None)  # tornado logs each 404 (favicon) to stderr
 
     def handle_zmq(self, frames: list[bytes]) -> None:
-        if frames[0] != b"batch":
-            super().handle_zmq(frames)
-            return
-        body = unpack_batch(frames[1]) if len(frames) == 2 else frames[1:]
-        if len(body) % 3:
-            self.zmq_socket.send(b"error: a batch holds (type, path, data) triples")
-            return
-        for i in range(0, len(body), 3):
-            self._apply(body[i:i + 3])
-        self.batches += 1
-        self.zmq_socket.send(b"ok")
+        with self.lock:
+            if frames[0] != b"batch":
+                super().handle_zmq(frames)
+                return
+            body = unpack_batch(frames[1]) if len(frames) == 2 else frames[1:]
+            if len(body) % 3:
+                self.zmq_socket.send(b"error: a batch holds (type, path, data) triples")
+                return
+            self._forward(self._apply_all(body))
+            self.zmq_socket.send(b"ok")
 
-    def _apply(self, frames: list[bytes]) -> None:
+    def deliver(self, frames: list[bytes]) -> None:
+        """A batch from the publisher's thread: applied to the tree here, forwarded
+        to the browsers (if any) on the server's thread, as tornado requires."""
+        with self.lock:
+            forward = self._apply_all(frames)
+            if forward and self.websocket_pool:
+                self.ioloop.add_callback(self._forward, forward)
+
+    def _forward(self, datas: list[bytes]) -> None:
+        for websocket in list(self.websocket_pool):
+            for data in datas:
+                websocket.write_message(data, binary=True)
+
+    def _apply_all(self, frames: list[bytes]) -> list[bytes]:
+        """A batch's commands applied in order; returns what to forward."""
+        forward = [data for i in range(0, len(frames), 3)
+                   if (data := self._apply(frames[i:i + 3])) is not None]
+        self.batches += 1
+        return forward
+
+    def _apply(self, frames: list[bytes]) -> bytes | None:
         """One command of a batch: what meshcat's handle_zmq does for it, without
         the reply (the same tree bookkeeping, so a browser opened later and
-        `static_html()` see the latest state)."""
+        `static_html()` see the latest state). Returns what to forward to the
+        browsers (None: an object they have already)."""
         cmd = frames[0].decode("utf-8")
         path = [p for p in frames[1].decode("utf-8").split("/") if p]
         data = frames[2]
         node = find_node(self.tree, path)
-        if not (cmd == "set_object" and node.object == data):
-            self.forward_to_websockets(frames)
+        forward = None if cmd == "set_object" and node.object == data else data
         if cmd == "set_transform":
             node.transform = data
         elif cmd == "set_object":
@@ -138,6 +161,7 @@ class _Bridge(ZMQWebSocketBridge):
                 parent.pop(path[-1], None)
             else:
                 self.tree = SceneTree()
+        return forward
 
 
 def _taken(port: int, what: str, err: Exception) -> WorkbenchError:
@@ -208,7 +232,8 @@ class MeshcatServer:
             raise WorkbenchError(f"the meshcat server did not start: {self._failure}",
                                  where=caller_place())
         self._visualizer = _connect(self._zmq_url, self._url)
-        self._publisher = Publisher(self._zmq_url)
+        assert self._bridge is not None
+        self._publisher = Publisher(self._bridge.deliver)
         self.owner: object | None = None
         """The drawing the scene shows now (`workbench.viz.live.LiveView` sets it)."""
         atexit.register(self.close)
