@@ -96,9 +96,10 @@ class Drawing:
         self._reset()
 
     def _reset(self) -> None:
-        self._sent: dict[str, np.ndarray] = {}
+        self._sent: dict[str, bytes] = {}  # path → the bytes of the matrix last sent
         self._visible: dict[str, bool] = {}
         self._nodes: set[str] = set()
+        self._hideable: list[str] = []  # the overlay's nodes, hidden unless shown
         self._labels: dict[str, str] = {}  # active path → its label's node
         self.new_nodes: list[str] = []
         """The nodes the last `update` made (a replay hides them until then)."""
@@ -185,11 +186,12 @@ class Drawing:
         if overlay is not None:
             self._overlay(overlay, frames, poses, props, objects)
         changed = {}
+        sent = self._sent
         for path, matrix in poses.items():
-            last = self._sent.get(path)
-            if last is None or (last != matrix).any():
+            raw = matrix.tobytes()  # one bytes compare, not an array compare per pose
+            if sent.get(path) != raw:
                 changed[path] = matrix
-                self._sent[path] = matrix
+                sent[path] = raw
         return changed, props, objects
 
     def _show(self, path: str, visible: bool, props: dict[tuple[str, str], Any]) -> None:
@@ -203,13 +205,15 @@ class Drawing:
             return True
         self._nodes.add(path)
         self.new_nodes.append(path)
+        if path.startswith(_HIDEABLE):
+            self._hideable.append(path)
         return False
 
-    def _hide_others(self, prefix: str, shown: set[str],
-                     props: dict[tuple[str, str], Any]) -> None:
-        for path in self._nodes:
-            if path.startswith(prefix):
-                self._show(path, path in shown, props)
+    def _hide_others(self, shown: set[str], props: dict[tuple[str, str], Any]) -> None:
+        """Show the overlay's nodes in `shown`, hide the rest (frames, labels, loops,
+        targets no longer in use)."""
+        for path in self._hideable:
+            self._show(path, path in shown, props)
 
     def _overlay(self, overlay: Overlay, frames: Sequence[str], poses: dict[str, np.ndarray],
                  props: dict[tuple[str, str], Any], objects: dict[str, Any]) -> None:
@@ -254,9 +258,7 @@ class Drawing:
             objects[path] = shapes.label(text, PATH_LABEL)
             poses[path] = _translation(self.center + [0, 0, 0.75 * self.radius])
         shown.add(path)
-        for prefix in ("frames/", "frame_labels/", "loops/", "targets/", "target_labels/",
-                       "labels/"):
-            self._hide_others(f"{ROOT}/{prefix}", shown, props)
+        self._hide_others(shown, props)
         self._wrench(overlay.wrench, poses, props)
 
     def _wrench(self, wrench: np.ndarray | None, poses: dict[str, np.ndarray],
@@ -288,26 +290,35 @@ def label_places(labels: Sequence[tuple[np.ndarray, float, float]], view: np.nda
     above the point, raised by `step` while it would cover a label placed before,
     seen by the camera `view` (`view_axes`). Frames that coincide (a tool at its
     target) keep readable labels, in the default view."""
-    eye, forward, right, up = view
+    # plain floats: a few labels a frame, and numpy per 3-vector costs more than the math
+    (ex, ey, ez), forward, right, up = (tuple(map(float, row)) for row in view)
 
-    def box(at: np.ndarray, width: float, height: float) -> tuple[float, float, float, float]:
-        d = at - eye
-        depth = float(d @ forward)
-        return float(d @ right) / depth, float(d @ up) / depth, width / depth, height / depth
+    def box(x: float, y: float, z: float, width: float, height: float
+            ) -> tuple[float, float, float, float]:
+        dx, dy, dz = x - ex, y - ey, z - ez
+        depth = dx * forward[0] + dy * forward[1] + dz * forward[2]
+        across = dx * right[0] + dy * right[1] + dz * right[2]
+        above = dx * up[0] + dy * up[1] + dz * up[2]
+        return across / depth, above / depth, width / depth, height / depth
 
     placed: list[tuple[float, float, float, float]] = []
     out = []
     for point, width, height in labels:
-        at = np.asarray(point, dtype=float) + [0.0, 0.0, lift]
+        x, y, z = (float(c) for c in point)
+        z += lift
         for _ in range(200):  # 2 m at most
-            x, y, w, h = box(at, width, height)
-            if not any(abs(x - x2) < (w + w2) / 2 and abs(y - y2) < 1.1 * (h + h2) / 2
+            bx, by, bw, bh = box(x, y, z, width, height)
+            if not any(abs(bx - x2) < (bw + w2) / 2 and abs(by - y2) < 1.1 * (bh + h2) / 2
                        for x2, y2, w2, h2 in placed):
                 break
-            at[2] += step
-        placed.append(box(at, width, height))
-        out.append(at)
+            z += step
+        placed.append(box(x, y, z, width, height))
+        out.append(np.array([x, y, z]))
     return out
+
+
+_HIDEABLE = tuple(f"{ROOT}/{prefix}/" for prefix in (
+    "frames", "frame_labels", "loops", "targets", "target_labels", "labels"))
 
 
 def _abs(path: str) -> str:
