@@ -27,9 +27,11 @@ _API = tuple(str(_PACKAGE / f) for f in (
     "__init__.py", "caller.py", "session.py", "model/library.py", "model/parameter.py",
     "model/view.py", "model/explain.py", "model/edits.py", "model/history.py",
     "execution/result.py",  # result.replay(viewer), result.save_html(path) forward to viz
+    "execution/trace.py", "execution/plots.py", "execution/plots_stack.py",  # names asked for
 )) + (contextlib.__file__,)
-# The viewer's modules are API as a whole (Viewer, its server, publisher, recording).
-_API_FOLDERS = (str(_PACKAGE / "viz") + os.sep,)
+# The viewer's and the widgets' modules are API as a whole (Viewer, its server, publisher,
+# recording; the panel, the diagram).
+_API_FOLDERS = tuple(str(_PACKAGE / f) + os.sep for f in ("viz", "widgets"))
 # Installed libraries and the standard library: never the user's own line.
 _LIBRARIES = tuple(sorted({os.path.join(sysconfig.get_paths()[k], "") for k in
                            ("stdlib", "platstdlib", "purelib", "platlib")}))

@@ -359,7 +359,11 @@ def parser() -> argparse.ArgumentParser:
 
 def _cmd_diagram(args: argparse.Namespace) -> int:
     from .cli_diagram import cmd_diagram  # graphviz only for this command
-    return cmd_diagram(args)
+    # the skill is found here, as show and export find it (cli_diagram importing
+    # these helpers from here would close an import circle)
+    _one_file(args.file)
+    view = _skill(_library([args.file], None), args.file, args.skill, runnable=True)
+    return cmd_diagram(args, view)
 
 
 def main(argv: list[str] | None = None) -> int:
