@@ -185,3 +185,32 @@ def test_check_warns_about_a_skill_that_cannot_run_as_it_is(tmp_path: Path) -> N
     assert proc.returncode == 0
     assert "half.xml:2: warning: W001: 'half.target' is required but undefined" in proc.stderr
     assert proc.stdout.strip().endswith("1 warnings")
+
+
+OWN_IDLE = """<library>
+  <!-- its own idle_duration: a sequence with nothing in it, which ends at once -->
+  <clone id="idle_duration" prototype="sequence_skill"/>
+</library>
+"""
+
+
+def test_library_core_loads_only_the_core_so_a_file_may_define_a_library_skills_id(
+        tmp_path: Path) -> None:
+    own = tmp_path / "own.xml"
+    own.write_text(OWN_IDLE)
+    clash = workbench("check", str(own))
+    assert clash.returncode == 2
+    assert f"{own}:3: error: duplicate top-level id 'idle_duration'" in clash.stderr
+    for command in (["check"], ["show"], ["export"], ["diagram"], ["run", "--json"]):
+        done = workbench(*command, str(own), "--library", "core")
+        assert done.returncode == 0, (command, done.stderr)
+    shown = workbench("show", str(own), "--library", "core").stdout
+    assert shown.splitlines()[0] == f"idle_duration: sequence_skill    # {own}:3"
+    ran = json.loads(workbench("run", str(own), "--library", "core", "--json").stdout)
+    assert ran["event"] == "succeeded" and ran["cycles"] == 1
+
+
+def test_library_takes_only_all_or_core(tmp_path: Path) -> None:
+    done = workbench("check", str(DATA / "listings.xml"), "--library", "some")
+    assert done.returncode == 2
+    assert "--library: invalid choice: 'some' (choose from 'all', 'core')" in done.stderr

@@ -1,13 +1,14 @@
-"""The command line (DESIGN §11): ``workbench run | check | show | export``.
+"""The command line (DESIGN §11): ``workbench run | check | show | export | diagram``.
 
-Every command loads the skill library (``skills/``) first — a given file that
-is part of it is not loaded twice — then (``check``, ``show``) the robot's
-descriptor, then the given files. Problems print as ``file:line: error:
-message`` (or ``error: message`` naming the flag), one a line, never a
-traceback; bad input exits 2. ``run`` exits 0 only when the skill ended with
-``succeeded``, 1 otherwise (a timeout, any other event), and then prints what
-raised the event, at the file:line of its parameter; Ctrl-C during a run
-exits 130.
+Every command loads the skill library (``skills/``; with ``--library core``
+only ``skills/core/``, for files that define their own versions of library
+skills) first — a given file that is part of it is not loaded twice — then
+(``run``, ``check``, ``show``) the robot's descriptor, then the given files.
+Problems print as ``file:line: error: message`` (or ``error: message``
+naming the flag), one a line, never a traceback; bad input exits 2. ``run``
+exits 0 only when the skill ended with ``succeeded``, 1 otherwise (a
+timeout, any other event), and then prints what raised the event, at the
+file:line of its parameter; Ctrl-C during a run exits 130.
 
 ``run --viz`` opens the meshcat viewer (127.0.0.1, a free port), prints its
 URL, runs paced to real time and keeps the viewer open after the run until
@@ -26,7 +27,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from . import SKILLS, robot_descriptor
+from . import CORE, SKILLS, robot_descriptor
 from .dsl.values import is_basic
 from .errors import Problems, WorkbenchError
 from .model import Library, Parameter
@@ -40,9 +41,12 @@ def _one_file(file: str) -> None:
         raise WorkbenchError(f"{file} is a folder: run, show and export take one FILE.xml")
 
 
-def _library(files: list[str], robot: str | None) -> Library:
+def _library(files: list[str], robot: str | None, which: str = "all") -> Library:
+    """The library a command works on: ``skills/`` (`which` ``all``) or only
+    ``skills/core/`` (``core``: for files defining their own versions of library
+    skills), the robot's descriptor, then `files`."""
     lib = Library()
-    extra: list[Path] = [SKILLS]
+    extra: list[Path] = [SKILLS if which == "all" else CORE]
     if robot is not None:
         extra.append(robot_descriptor(robot))
     lib.load(*extra, *files)
@@ -81,7 +85,7 @@ def _skill(lib: Library, file: str, skill: str | None, runnable: bool = False) -
 def cmd_check(args: argparse.Namespace) -> int:
     from .checks import static_problems, warnings
 
-    lib = _library(args.paths, args.robot)
+    lib = _library(args.paths, args.robot, args.library)
     problems = Problems()
     for err in lib.check(strict=True) + static_problems(lib, lib.ids()):
         problems.add(err)
@@ -153,7 +157,7 @@ def _print_tree(node: dict[str, Any], indent: int = 0) -> None:
 
 def cmd_show(args: argparse.Namespace) -> int:
     _one_file(args.file)
-    lib = _library([args.file], args.robot)
+    lib = _library([args.file], args.robot, args.library)
     view = _skill(lib, args.file, args.skill)
     tree = _tree(view)
     if args.json:
@@ -175,7 +179,7 @@ def _errors(node: dict[str, Any]) -> list[str]:
 
 def cmd_export(args: argparse.Namespace) -> int:
     _one_file(args.file)
-    lib = _library([args.file], None)
+    lib = _library([args.file], None, args.library)
     view = _skill(lib, args.file, args.skill)
     text = lib.export([str(view.id)])
     if args.output:
@@ -231,7 +235,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     if not 100 <= args.rate <= 1000:
         raise WorkbenchError(f"--rate {args.rate:g}: the control rate must be 100-1000 Hz")
     _one_file(args.file)
-    lib = _library([args.file], args.robot)
+    lib = _library([args.file], args.robot, args.library)
     view = _skill(lib, args.file, args.skill, runnable=True)
     html = _html_target(args.html)
     from .session import Session
@@ -354,6 +358,11 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--skill")
     d.add_argument("-o", "--output", metavar="OUT.svg")
     d.set_defaults(func=_cmd_diagram)
+    for command in (r, c, s, e, d):
+        command.add_argument(
+            "--library", choices=("all", "core"), default="all",
+            help="all: load skills/ first (the default); core: only skills/core/, for files "
+                 "that define their own versions of library skills")
     return p
 
 
@@ -362,7 +371,8 @@ def _cmd_diagram(args: argparse.Namespace) -> int:
     # the skill is found here, as show and export find it (cli_diagram importing
     # these helpers from here would close an import circle)
     _one_file(args.file)
-    view = _skill(_library([args.file], None), args.file, args.skill, runnable=True)
+    view = _skill(_library([args.file], None, args.library), args.file, args.skill,
+                  runnable=True)
     return cmd_diagram(args, view)
 
 
