@@ -3,21 +3,36 @@
 Prints where a cycle's wall time goes, the real-time factor against a
 baseline measured in the same run (the same physics stepped with nothing
 else: the ceiling any controller can reach), and, last, one JSON line with
-``realtime_factor``; ``coordination_overhead_us``, per cycle: monitors, events,
+``realtime_factor``; ``controller_share`` = real-time factor / physics-only
+real-time factor (what share of the ceiling the controller keeps; goal ≥ 0.35);
+``coordination_overhead_us``, per cycle: monitors, events,
 priority order, trace — without robot I/O (the command included), kinematics,
 controllers, the solver, and the skills' start and stop; ``skill_switch_us``,
 per cycle: the skills' start and stop on events (scripts, loops and tasks
-built, monitors reset; the root's first start is outside the loop).
+built, monitors reset; the root's first start is outside the loop);
+``p999_us_1khz``: the same application at 1 kHz (as ``workbench run --rate
+1000``), the 99.9th percentile of a cycle's compute -- CPU time of the thread,
+the simulated physics (``wait_cycle``) left out, as on a real arm -- goal
+< 1000 µs; the same percentile by the wall clock (which counts the time other
+processes hold the CPU) and with the physics are printed beside it.
 Goals: ≥ 10× real time (20× the aim), overhead < 50 µs.
+
+The runs and the physics-only baseline alternate, 3 times each, and the
+fastest of each is kept: this machine is shared, so figures drift with its
+load (printed), and the same-run ratio is the figure to compare.
 
 The control loop's ``timing["coordination"]`` also holds the robot command and the
 skill switches; both are timed here on the side (wrappers on the robot's
 ``command`` and each skill's ``start``/``stop``) and taken out of it.
+
+    python benchmarks/bench_run.py [--rate HZ]   # the rate of the main runs (250)
 """
 
 from __future__ import annotations
 
+import argparse
 import json
+import os
 import tempfile
 import time
 from collections.abc import Callable
@@ -25,6 +40,7 @@ from pathlib import Path
 from typing import Any
 
 import mujoco
+import numpy as np
 
 import workbench as wb
 
@@ -87,26 +103,74 @@ class SideTimer:
         return timed
 
 
+def one_run(session: wb.Session) -> tuple[Any, Any, SideTimer, SideTimer]:
+    """The application once: its result and loop, the command's and the switches' time."""
+    session.start("shuttle")
+    runner = session.runner
+    assert runner is not None
+    runner.start()   # what run() does first: the root's start, outside the cycles
+    command, switch = SideTimer(), SideTimer()
+    runner.robot.command = command.wrap(runner.robot.command)  # type: ignore[method-assign]
+    for skill in runner.root.walk():
+        skill.start = switch.wrap(skill.start)  # type: ignore[method-assign]
+        skill.stop = switch.wrap(skill.stop)  # type: ignore[method-assign]
+    result = runner.run(timeout=60)
+    del runner.robot.command   # the robot's own method again
+    assert result.event == "succeeded", result
+    return result, runner, command, switch
+
+
+def cycle_percentiles(lib: wb.Library, rate: float, q: float = 99.9) -> dict[str, float]:
+    """Percentile `q` (µs) of a cycle at `rate`: compute (thread CPU time, physics left
+    out), by the wall clock (physics left out), and compute with the physics."""
+    session = wb.Session(lib, scene="tabletop", rate=rate)
+    session.start("shuttle")
+    runner = session.runner
+    assert runner is not None
+    runner.start()
+    robot = runner.robot
+    physics = [0.0, 0.0]  # this cycle's wait_cycle: CPU, wall
+    wait = robot.wait_cycle
+    cpu_clock, wall_clock = time.thread_time, time.perf_counter
+
+    def timed_wait() -> None:
+        c0, w0 = cpu_clock(), wall_clock()
+        wait()
+        physics[0], physics[1] = cpu_clock() - c0, wall_clock() - w0
+
+    robot.wait_cycle = timed_wait  # type: ignore[method-assign]
+    compute, wall, with_physics = [], [], []
+    limit = runner.time + 60.0
+    while not runner.done and runner.time < limit - 1e-9:   # run()'s loop, each cycle timed
+        c0, w0 = cpu_clock(), wall_clock()
+        runner.step()
+        c1, w1 = cpu_clock(), wall_clock()
+        compute.append(c1 - c0 - physics[0])
+        wall.append(w1 - w0 - physics[1])
+        with_physics.append(c1 - c0)
+    del robot.wait_cycle
+    assert runner.event == "succeeded", runner.event
+    return {name: float(np.percentile(np.array(samples) * 1e6, q))
+            for name, samples in (("compute", compute), ("wall", wall),
+                                  ("with_physics", with_physics))} | {
+        "cycles": len(compute), "median_compute": float(np.median(compute) * 1e6)}
+
+
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--rate", type=float, default=250.0, metavar="HZ",
+                        help="control rate of the main runs (default 250)")
+    rate = parser.parse_args().rate
     with tempfile.TemporaryDirectory() as tmp:
         lib = wb.load(application(Path(tmp)), library=True, robot="panda")
-    session = wb.Session(lib, scene="tabletop", rate=250)
+    session = wb.Session(lib, scene="tabletop", rate=rate)
     best = None
-    for _ in range(3):
-        session.start("shuttle")
-        runner = session.runner
-        assert runner is not None
-        runner.start()   # what run() does first: the root's start, outside the cycles
-        command, switch = SideTimer(), SideTimer()
-        runner.robot.command = command.wrap(runner.robot.command)  # type: ignore[method-assign]
-        for skill in runner.root.walk():
-            skill.start = switch.wrap(skill.start)  # type: ignore[method-assign]
-            skill.stop = switch.wrap(skill.stop)  # type: ignore[method-assign]
-        result = runner.run(timeout=60)
-        del runner.robot.command   # the robot's own method again
-        assert result.event == "succeeded", result
-        if best is None or runner.wall < best[1].wall:
-            best = (result, runner, command, switch)
+    base = float("inf")
+    for _ in range(3):   # runs and the physics baseline alternate: both see the same load
+        found = one_run(session)
+        if best is None or found[1].wall < best[1].wall:
+            best = found
+        base = min(base, physics_only(found[0].sim_time))
     assert best is not None
     result, runner, command, switch = best
     n = result.cycles
@@ -115,21 +179,30 @@ def main() -> None:
     per["coordination"] -= (command.seconds + switch.seconds) / n * 1e6
     per["robot"] += command.seconds / n * 1e6
     per["skill switches"] = switch.seconds / n * 1e6
-    base = physics_only(result.sim_time)
+    physics_factor = result.sim_time / base
+    share = result.realtime_factor / physics_factor
+    fast = cycle_percentiles(lib, 1000.0)
     print(f"application: {result.sim_time:.2f} s simulated in {runner.wall:.2f} s wall, "
-          f"{n} cycles at 250 Hz, {len(result.trace.events)} events")
+          f"{n} cycles at {rate:g} Hz, {len(result.trace.events)} events")
     print("per cycle (µs): " + ", ".join(f"{k} {v:.1f}" for k, v in per.items())
           + f"; total {runner.wall / n * 1e6:.1f}")
     print(f"skill switches: {switch.calls} starts and stops, "
           f"{switch.seconds / max(switch.calls, 1) * 1e3:.2f} ms each")
     print(f"real-time factor {result.realtime_factor:.1f}× (physics alone "
-          f"{result.sim_time / base:.1f}×: the controller keeps "
-          f"{base / runner.wall:.2f} of the ceiling)")
+          f"{physics_factor:.1f}×: the controller keeps {share:.2f} of the ceiling)")
+    print(f"at 1 kHz, {fast['cycles']} cycles: compute median {fast['median_compute']:.0f} µs, "
+          f"p99.9 {fast['compute']:.0f} µs (wall {fast['wall']:.0f} µs; with the physics "
+          f"{fast['with_physics']:.0f} µs)")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores "
+          "(other load blurs the wall figures)")
     print(json.dumps({"realtime_factor": round(result.realtime_factor, 2),
+                      "controller_share": round(share, 3),
                       "coordination_overhead_us": round(per["coordination"], 2),
                       "skill_switch_us": round(per["skill switches"], 2),
                       "cycle_us": round(runner.wall / n * 1e6, 1),
-                      "physics_only_realtime_factor": round(result.sim_time / base, 1)}))
+                      "physics_only_realtime_factor": round(physics_factor, 1),
+                      "p999_us_1khz": round(fast["compute"], 1),
+                      "p999_wall_us_1khz": round(fast["wall"], 1)}))
 
 
 if __name__ == "__main__":
