@@ -20,13 +20,23 @@ Baselines in the same run: the sequential cascade on the same levels, and one
 (`workbench.control.weighted`; limits: mink's ConfigurationLimit and
 VelocityLimit, no acceleration limit; solver daqp).
 
+Each cycle is timed by the thread's CPU clock (its compute: what the cycle
+costs, whatever else runs on the machine) and by the wall clock (which also
+counts the time other processes hold the CPU: on this shared 2-core machine
+its p99 is the scheduler's, milliseconds). Goals: ``ratio_vs_mink`` ≤ 0.8,
+``cycle_p99_us`` ≤ 2.5 × ``cycle_median_us``.
+
 Prints human-readable figures, then as its last line one JSON object with
-``cycle_median_us``, ``cycle_p99_us``, ``ratio_vs_mink``.
+``cycle_median_us``, ``cycle_p99_us``, ``ratio_vs_mink`` (CPU time: median of
+the full cycle / median of mink's solve alone), the same by the wall clock
+(``cycle_median_wall_us``, ``cycle_p99_wall_us``, ``ratio_vs_mink_wall``), and
+the baselines' medians.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -115,6 +125,24 @@ def percentiles(samples: list[float]) -> tuple[float, float]:
     return float(np.median(a)), float(np.percentile(a, 99))
 
 
+class Clocks:
+    """Per-sample CPU (thread) and wall seconds of what runs between `start` and `stop`."""
+
+    def __init__(self) -> None:
+        self.cpu: list[float] = []
+        self.wall: list[float] = []
+        self._t = (0.0, 0.0)
+
+    def start(self) -> None:
+        self._t = (time.thread_time(), time.perf_counter())
+
+    def stop(self, keep: bool) -> None:
+        wall, cpu = time.perf_counter(), time.thread_time()
+        if keep:
+            self.cpu.append(cpu - self._t[0])
+            self.wall.append(wall - self._t[1])
+
+
 def main() -> None:
     stack, levels, home = setup()
     weighted = WeightedSolver(stack)
@@ -122,13 +150,12 @@ def main() -> None:
     rng = np.random.default_rng(0)
     wrench = np.zeros(6)
     q = home.copy()
-    ours: dict[str, list[float]] = {"hierarchical": [], "sequential": [], "eager": []}
-    mink_times: list[float] = []
+    ours = {method: Clocks() for method in ("hierarchical", "sequential", "eager")}
+    mink_times = Clocks()
     sacrificed = 0
     failures = 0
     mink_failures = 0
     statuses: dict[str, int] = {}
-    clock = time.perf_counter
     for i in range(CYCLES + 200):
         wrench[:] = rng.normal(0.0, 1.0, 6)
         wrench[2] -= 4.0
@@ -138,45 +165,51 @@ def main() -> None:
             stack.solver.method = "sequential" if method == "sequential" else "hierarchical"
             stack.report = True if method == "eager" else "lazy"
             stack.previous[:] = applied
-            t0 = clock()
+            ours[method].start()
             result = stack.solve(levels, DT, q=q_now, wrench=wrench)
-            t1 = clock()
-            if i >= 200:
-                ours[method].append(t1 - t0)
+            ours[method].stop(i >= 200)
         # the tasks are updated at q_now: the weighted solve of the same cycle
-        t0 = clock()
+        mink_times.start()
         try:
             weighted.solve(tasks, DT)
         except mink.NoSolutionFound:   # mink's limits are infeasible past a joint limit
             mink_failures += i >= 200
-        t1 = clock()
+        mink_times.stop(i >= 200)
         if i >= 200:
-            mink_times.append(t1 - t0)
             sacrificed += sum(lv.sacrificed for lv in result.levels)
             if not result.ok:
                 failures += 1
                 statuses[result.status] = statuses.get(result.status, 0) + 1
         q = q + result.qdot * DT   # the commanded trajectory; the noise is the reading's
-    hier_med, hier_p99 = percentiles(ours["hierarchical"])
-    seq_med, seq_p99 = percentiles(ours["sequential"])
-    eager_med, eager_p99 = percentiles(ours["eager"])
-    mink_med, mink_p99 = percentiles(mink_times)
+    hier_med, hier_p99 = percentiles(ours["hierarchical"].cpu)
+    seq_med, seq_p99 = percentiles(ours["sequential"].cpu)
+    eager_med, eager_p99 = percentiles(ours["eager"].cpu)
+    mink_med, mink_p99 = percentiles(mink_times.cpu)
+    wall_med, wall_p99 = percentiles(ours["hierarchical"].wall)
+    mink_wall_med, mink_wall_p99 = percentiles(mink_times.wall)
     print(f"control cycle, panda, 3 levels (force z, velocity x, hold 6), acceleration-limited, "
-          f"{CYCLES} cycles")
-    print(f"  hierarchical (DAQP break_points): median {hier_med:7.1f} us, p99 {hier_p99:7.1f} us")
+          f"{CYCLES} cycles; CPU time (the wall clock's in brackets)")
+    print(f"  hierarchical (DAQP break_points): median {hier_med:7.1f} us, p99 {hier_p99:7.1f} us"
+          f"  [{wall_med:.1f}, {wall_p99:.1f}]")
     print(f"  same, report computed eagerly:    median {eager_med:7.1f} us, "
           f"p99 {eager_p99:7.1f} us")
     print(f"  sequential (cascade of QPs):      median {seq_med:7.1f} us, p99 {seq_p99:7.1f} us")
-    print(f"  mink.solve_ik, weighted (alone):  median {mink_med:7.1f} us, p99 {mink_p99:7.1f} us")
-    print(f"  ratio full cycle / mink solve_ik: {hier_med / mink_med:.2f}")
+    print(f"  mink.solve_ik, weighted (alone):  median {mink_med:7.1f} us, p99 {mink_p99:7.1f} us"
+          f"  [{mink_wall_med:.1f}, {mink_wall_p99:.1f}]")
+    print(f"  ratio full cycle / mink solve_ik: {hier_med / mink_med:.2f} "
+          f"[{wall_med / mink_wall_med:.2f}]; p99 / median {hier_p99 / hier_med:.2f} "
+          f"[{wall_p99 / wall_med:.2f}]")
     print(f"  failed solves (hierarchical): {failures} {statuses}, mink: {mink_failures}; "
           f"sacrificed levels: {sacrificed / CYCLES:.2f} per cycle")
+    print(f"  load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(json.dumps({"cycle_median_us": round(hier_med, 1), "cycle_p99_us": round(hier_p99, 1),
                       "ratio_vs_mink": round(hier_med / mink_med, 3),
+                      "cycle_median_wall_us": round(wall_med, 1),
+                      "cycle_p99_wall_us": round(wall_p99, 1),
+                      "ratio_vs_mink_wall": round(wall_med / mink_wall_med, 3),
                       "sequential_median_us": round(seq_med, 1),
                       "eager_report_median_us": round(eager_med, 1),
                       "mink_median_us": round(mink_med, 1)}))
-
 
 if __name__ == "__main__":
     main()
