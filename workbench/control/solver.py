@@ -126,7 +126,8 @@ class PrioritySolver:
         self.last_status = status
         if status < 0 or not np.all(np.isfinite(x)):
             return np.zeros(self.n), False, status if status < 0 else -100, []
-        np.clip(x, lower, upper, out=x)
+        np.maximum(x, lower, out=x)  # np.clip(x, lower, upper), without its Python wrapper
+        np.minimum(x, upper, out=x)
         reports = self.level_reports(jacobians, velocities, x, names) if report else []
         return x, True, status, reports
 

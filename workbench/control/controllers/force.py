@@ -73,7 +73,8 @@ class ForceController(Controller):
         np.maximum(out, 0.0, out=out)
         out *= np.sign(error)
         out *= self.gain
-        np.clip(out, -self.max_velocity, self.max_velocity, out=out)
+        np.maximum(out, -self.max_velocity, out=out)  # np.clip, without its wrapper
+        np.minimum(out, self.max_velocity, out=out)
 
     def __repr__(self) -> str:
         return (f"ForceController(gain={self.gain}, deadband={self.deadband}, "

@@ -33,7 +33,9 @@ class PositionController(Controller):
 
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
         np.multiply(error, self.gain, out=out)
-        np.clip(out, -self.max_velocity, self.max_velocity, out=out)
+        # np.clip's Python wrapper costs ~4x these two ufuncs (the same values)
+        np.maximum(out, -self.max_velocity, out=out)
+        np.minimum(out, self.max_velocity, out=out)
 
     def __repr__(self) -> str:
         return f"PositionController(gain={self.gain}, max_velocity={self.max_velocity})"
