@@ -20,6 +20,8 @@ Two kinds of scenario:
   wrench, the last q̇, the commanded position) and what the cycle gives: q̇ of the
   hierarchical and the sequential method and of mink's weighted solve, and the
   priority report (rank, residual, sacrificed per level).
+- ``bounds``: the stack's q̇ bounds at random states (within the joint limits and
+  past them, with and without acceleration limits, at 250 Hz and 1 kHz).
 
 The scenario builders below are imported by the test, so both sides build the
 loops and stacks the same way.
@@ -103,6 +105,7 @@ STACK_SKILLS = """<library>
 """
 STACK_CYCLES = 300
 STACK_DT = 0.004
+BOUNDS_STATES = 120
 
 
 # -- builders (shared with the test) ----------------------------------------------------
@@ -265,6 +268,34 @@ def record_stack(name: str = "three_levels") -> dict[str, np.ndarray]:
     return {f"stack:{name}/{k}": np.array(v) for k, v in rows.items()}
 
 
+def record_bounds() -> dict[str, np.ndarray]:
+    """`Stack.velocity_bounds` at random states, within the limits and past them, with
+    and without acceleration limits, at 250 Hz and 1 kHz."""
+    stack, _levels, _home = stack_setup()
+    plain = Stack(stack.tree, stack.lower, stack.upper, stack.velocity_limit)
+    rng = np.random.default_rng(1)
+    rows: dict[str, list[Any]] = {k: [] for k in (
+        "q", "dt", "previous", "commanded", "lower", "upper", "commanded_after", "plain")}
+    for i in range(BOUNDS_STATES):
+        dt = (0.004, 0.001)[i % 2]
+        margin = 0.0 if i % 3 else 0.2  # every third state may be past a limit
+        q = rng.uniform(stack.lower - margin, stack.upper + margin)
+        previous = rng.uniform(-1.0, 1.0, 7) * stack.velocity_limit
+        commanded = q + rng.normal(0.0, 0.03, 7) if i % 4 else np.full(7, np.nan)
+        stack.tree.update(q)
+        stack.previous[:] = previous
+        stack.commanded = None if i % 4 == 0 else commanded.copy()
+        lower, upper = stack.velocity_bounds(dt)
+        plain_bounds = plain.velocity_bounds(dt)
+        for key, value in (("q", q), ("dt", dt), ("previous", previous),
+                           ("commanded", commanded), ("lower", lower), ("upper", upper),
+                           ("commanded_after", stack.commanded),
+                           ("plain", np.concatenate(plain_bounds))):
+            rows[key].append(np.array(value, dtype=float))
+    print(f"bounds: {BOUNDS_STATES} states")
+    return {f"bounds/{k}": np.array(v) for k, v in rows.items()}
+
+
 def main() -> None:
     out = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
     print(f"recording with workbench from {Path(wb.__file__).parent}")
@@ -272,6 +303,7 @@ def main() -> None:
     for name in RUNS:
         arrays.update({f"run:{k}": v for k, v in record_run(name).items()})
     arrays.update(record_stack())
+    arrays.update(record_bounds())
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out, **arrays)
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} KiB)")

@@ -176,3 +176,27 @@ def test_the_weighted_solve_of_the_recorded_states_is_as_before(
         np.testing.assert_allclose(weighted.solve(tasks, record.STACK_DT),
                                    three_levels["weighted"][i], rtol=0, atol=TOLERANCE,
                                    err_msg=f"cycle {i}")
+
+
+def test_the_velocity_bounds_of_recorded_states_are_as_before(
+        recorded: dict[str, np.ndarray]) -> None:
+    from workbench.control import Stack
+
+    data = {k.split("/", 1)[1]: v for k, v in recorded.items() if k.startswith("bounds/")}
+    stack, _levels, _home = record.stack_setup()
+    plain = Stack(stack.tree, stack.lower, stack.upper, stack.velocity_limit)
+    past = 0
+    for i, q in enumerate(data["q"]):
+        dt = float(data["dt"][i])
+        stack.tree.update(q)
+        past += bool(np.any((q > stack.upper) | (q < stack.lower)))
+        _restore(stack, data, i)
+        lower, upper = stack.velocity_bounds(dt)
+        np.testing.assert_allclose(np.concatenate((lower, upper)),
+                                   np.concatenate((data["lower"][i], data["upper"][i])),
+                                   rtol=0, atol=TOLERANCE, err_msg=f"state {i}")
+        np.testing.assert_allclose(stack.commanded, data["commanded_after"][i], rtol=0,
+                                   atol=TOLERANCE, err_msg=f"state {i}: commanded")
+        np.testing.assert_allclose(np.concatenate(plain.velocity_bounds(dt)), data["plain"][i],
+                                   rtol=0, atol=TOLERANCE, err_msg=f"state {i}: no acceleration")
+    assert 0 < past < len(data["q"])  # within the limits and past them
