@@ -45,6 +45,7 @@ from .solver import LevelReport, PrioritySolver
 from .task import Task, update_tasks
 
 _RESYNC = 0.05  # rad: a commanded position this far from the measured one is dropped
+_largest, _smallest = np.maximum.reduce, np.minimum.reduce  # a.max()'s wrapper costs 2x
 
 
 @dataclass(slots=True)
@@ -125,7 +126,13 @@ class Stack:
         self.report = report
         self._qpos = tree.data.qpos
         self._qpos_index = tree.qpos_index
-        self.bounds = (np.zeros(n), np.zeros(n))
+        self._bounds = np.zeros((2, n))  # rows: lower, upper (views below, filled in place)
+        self._distance = np.zeros((2, n))  # to the upper and the lower limit, then speeds
+        self._rows = (self._distance[0], self._distance[1])
+        self._gap = np.zeros(n)
+        self._ones = np.ones((2, n))
+        self._cached: tuple[Any, ...] = (None, None, None)
+        self.bounds = (self._bounds[0], self._bounds[1])
         """The q̇ bounds of the last solve (lower, upper)."""
 
     @classmethod
@@ -168,37 +175,92 @@ class Stack:
             np.maximum(hi, -self.velocity_limit, out=hi)
             np.minimum(lo, hi, out=lo)
         else:
-            a = self.acceleration_limit
-            step = a * dt
-            c = self.commanded
-            if c is None or np.max(np.abs(c - q)) > _RESYNC:
-                c = self.commanded = q.copy()  # start, or the servo lost its target
-            q = c
-            # braking distance: never faster towards a limit than can still stop before
-            # it decelerating at `a`. The cycles of braking cover at most
-            # dt (v + (v - a dt) + ...) <= dt (v²/(2 a dt) + v), so v <= a dt
-            # (sqrt(1 + 2 d / (a dt²)) - 1): the limit is met without passing it and
-            # without a step larger than a dt. Outside a limit: do not go further out.
-            d_up = np.maximum(self.upper - q, 0.0)
-            d_lo = np.maximum(q - self.lower, 0.0)
-            np.minimum(self.velocity_limit, step * (np.sqrt(1.0 + 2.0 * d_up / (step * dt)) - 1.0),
-                       out=hi)
-            np.maximum(-self.velocity_limit,
-                       -step * (np.sqrt(1.0 + 2.0 * d_lo / (step * dt)) - 1.0), out=lo)
-            outside_up, outside_lo = q > self.upper, q < self.lower
-            hi[outside_up] = np.minimum(0.0, self.previous[outside_up] + step[outside_up])
-            lo[outside_lo] = np.maximum(0.0, self.previous[outside_lo] - step[outside_lo])
-            np.clip(hi, -self.velocity_limit, self.velocity_limit, out=hi)
-            np.clip(lo, -self.velocity_limit, self.velocity_limit, out=lo)
-            np.minimum(lo, hi, out=lo)
-            # no velocity step larger than a·dt; the position bounds above win where
-            # the two disagree (only when a limit is already passed)
-            acc_lo = self.previous - step
-            acc_hi = self.previous + step
-            np.clip(acc_lo, lo, hi, out=acc_lo)
-            np.clip(acc_hi, lo, hi, out=acc_hi)
-            lo[:], hi[:] = acc_lo, acc_hi
+            self._braking_bounds(q, dt)
         return lo, hi
+
+    def _braking_bounds(self, q: np.ndarray, dt: float) -> None:
+        """`velocity_bounds` with acceleration limits, into ``self.bounds``.
+
+        Within the limits (every cycle but those past one) both rows of (distance
+        to the upper limit, distance to the lower one) go through each operation at
+        once, against constants made once per period, and the clips that cannot
+        bind there are left out: the same values as `_braking_bounds_outside`, in a
+        third of its operations."""
+        step, step_pm, minus, half, limit = self._constants(dt)
+        c = self.commanded
+        gap = self._gap
+        if c is not None:
+            np.subtract(c, q, out=gap)
+            np.abs(gap, out=gap)
+        if c is None or _largest(gap) > _RESYNC:
+            c = self.commanded = q.copy()  # start, or the servo lost its target
+        d = self._distance
+        d_up, d_lo = self._rows
+        np.subtract(self.upper, c, out=d_up)
+        np.subtract(c, self.lower, out=d_lo)
+        if _smallest(d, None) < 0.0:  # past a limit
+            self._braking_bounds_outside(c, step, dt)
+            return
+        # braking distance (see _braking_bounds_outside): v <= a dt (sqrt(1 + 2 d / (a dt²))
+        # - 1), with 2 d / (a dt²) as d / (a dt² / 2): exactly the same value
+        ones = self._ones
+        np.divide(d, half, out=d)
+        np.add(d, ones, out=d)
+        np.sqrt(d, out=d)
+        np.subtract(d, ones, out=d)
+        np.multiply(d, minus, out=d)
+        np.maximum(d, limit, out=d)  # rows: -hi (max(-v, -x) is -min(v, x)), lo
+        np.negative(d_up, out=d_up)
+        # no velocity step larger than a·dt, within the position bounds
+        bounds = self._bounds
+        np.add(self.previous, step_pm, out=bounds)
+        np.maximum(bounds, d_lo, out=bounds)
+        np.minimum(bounds, d_up, out=bounds)
+
+    def _constants(self, dt: float) -> tuple[np.ndarray, ...]:
+        """For `_braking_bounds` at period `dt`: a dt, the rows (-a dt, a dt), (-a dt,
+        -a dt), (a dt² / 2, a dt² / 2) and (-v, -v) of the velocity limit; made again
+        when `dt` or a limit array changes (the limits are read-only: a new array is a
+        change)."""
+        cached = self._cached
+        a, v = self.acceleration_limit, self.velocity_limit
+        assert a is not None
+        if cached[0] != dt or cached[1] is not a or cached[2] is not v:
+            step = a * dt
+            step_pm = np.stack((-step, step))
+            minus = np.stack((-step, -step))
+            half = np.stack((step * (dt * 0.5),) * 2)
+            limit = np.stack((-v, -v))
+            self._cached = cached = (dt, a, v, step, step_pm, minus, half, limit)
+        return cached[3:]
+
+    def _braking_bounds_outside(self, q: np.ndarray, step: np.ndarray, dt: float) -> None:
+        """`_braking_bounds` at the commanded position `q`, past a limit."""
+        lo, hi = self.bounds
+        # braking distance: never faster towards a limit than can still stop before
+        # it decelerating at `a`. The cycles of braking cover at most
+        # dt (v + (v - a dt) + ...) <= dt (v²/(2 a dt) + v), so v <= a dt
+        # (sqrt(1 + 2 d / (a dt²)) - 1): the limit is met without passing it and
+        # without a step larger than a dt. Outside a limit: do not go further out.
+        d_up = np.maximum(self.upper - q, 0.0)
+        d_lo = np.maximum(q - self.lower, 0.0)
+        np.minimum(self.velocity_limit, step * (np.sqrt(1.0 + 2.0 * d_up / (step * dt)) - 1.0),
+                   out=hi)
+        np.maximum(-self.velocity_limit,
+                   -step * (np.sqrt(1.0 + 2.0 * d_lo / (step * dt)) - 1.0), out=lo)
+        outside_up, outside_lo = q > self.upper, q < self.lower
+        hi[outside_up] = np.minimum(0.0, self.previous[outside_up] + step[outside_up])
+        lo[outside_lo] = np.maximum(0.0, self.previous[outside_lo] - step[outside_lo])
+        np.clip(hi, -self.velocity_limit, self.velocity_limit, out=hi)
+        np.clip(lo, -self.velocity_limit, self.velocity_limit, out=lo)
+        np.minimum(lo, hi, out=lo)
+        # no velocity step larger than a·dt; the position bounds above win where
+        # the two disagree (only when a limit is already passed)
+        acc_lo = self.previous - step
+        acc_hi = self.previous + step
+        np.clip(acc_lo, lo, hi, out=acc_lo)
+        np.clip(acc_hi, lo, hi, out=acc_hi)
+        lo[:], hi[:] = acc_lo, acc_hi
 
     def reset(self, qdot: np.ndarray | None = None) -> None:
         """Forget the last command (the robot is at rest, or moves at `qdot`)."""
@@ -259,7 +321,9 @@ class Stack:
 
 
 def _vector(name: str, values: Sequence[float], n: int) -> np.ndarray:
-    array = np.asarray(values, dtype=float)
+    """A limit: a read-only copy (the bounds' constants are made from it once)."""
+    array = np.array(values, dtype=float)
     if array.shape != (n,):
         raise WorkbenchError(f"joint limits: '{name}' has {array.size} values for {n} joints")
+    array.flags.writeable = False
     return array
