@@ -23,8 +23,11 @@ Two kinds of scenario:
 - ``bounds``: the stack's q̇ bounds at random states (within the joint limits and
   past them, with and without acceleration limits, at 250 Hz and 1 kHz).
 
-The scenario builders below are imported by the test, so both sides build the
-loops and stacks the same way.
+The DSL files of the skills/ folder are recorded too, and both sides load the
+library from them (the applications and library skills change: a run is
+replayed with the skills it was recorded with); the robot's descriptor and
+scenes are the current ones. The scenario builders below are imported by the
+test, so both sides build the loops and stacks the same way.
 """
 
 from __future__ import annotations
@@ -110,14 +113,27 @@ BOUNDS_STATES = 120
 
 # -- builders (shared with the test) ----------------------------------------------------
 
-def load(xml: str) -> wb.Library:
-    """The library with the panda, and the application `xml` (if any) on top."""
-    if not xml:
-        return wb.load(library=True, robot="panda")
+def skills_of(folder: Path) -> dict[str, str]:
+    """The text of every DSL file under `folder` (the skills/ folder), by relative path."""
+    return {str(p.relative_to(folder)): p.read_text() for p in sorted(folder.rglob("*.xml"))}
+
+
+def load(xml: str, skills: dict[str, str]) -> wb.Library:
+    """The library as ``wb.load(library=True, robot="panda")`` loads it, from the
+    recorded `skills` (the skills/ folder's files as they were: the applications and
+    library skills change), with the application `xml` (if any) on top."""
     with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "app.xml"
-        path.write_text(xml)
-        return wb.load(path, library=True, robot="panda")
+        folder = Path(tmp) / "skills"
+        for name, text in skills.items():
+            (folder / name).parent.mkdir(parents=True, exist_ok=True)
+            (folder / name).write_text(text)
+        paths = [folder, wb.robot_descriptor("panda")]
+        if xml:
+            paths.append(Path(tmp) / "app.xml")
+            paths[-1].write_text(xml)
+        lib = wb.Library()
+        lib.load(*paths)
+        return lib
 
 
 def run_loop(lib: wb.Library, skill: str, scene: str, robot: RobotInterface,
@@ -138,9 +154,9 @@ def task_targets(loop: ControlLoop) -> tuple[list[str], np.ndarray]:
     return names, (np.concatenate(values) if values else np.zeros(0))
 
 
-def stack_setup() -> tuple[Stack, list[list[Task]], np.ndarray]:
+def stack_setup(skills: dict[str, str]) -> tuple[Stack, list[list[Task]], np.ndarray]:
     """bench_control's stack: its three levels, as the execution loop builds the stack."""
-    lib = load(STACK_SKILLS)
+    lib = load(STACK_SKILLS, skills)
     tree = FrameTree(build_kinematic_model("panda", "tabletop"), lib["robot"]["joints"].value)
     home = np.array(lib["robot"]["home"].value)
     tree.update(home)
@@ -195,9 +211,9 @@ class RecordingRobot(RobotInterface):
         self.states.append(self.inner.read())
 
 
-def record_run(name: str) -> dict[str, np.ndarray]:
+def record_run(name: str, skills: dict[str, str]) -> dict[str, np.ndarray]:
     skill, scene, rate, timeout, xml = RUNS[name]
-    lib = load(xml)
+    lib = load(xml, skills)
     robot = RecordingRobot(wb.MujocoRobot("panda", scene, rate=rate))
     loop = run_loop(lib, skill, scene, robot, robot.states[0].q)
     sets: dict[str, int] = {}  # each set of active tasks ("|"-joined), numbered
@@ -236,8 +252,8 @@ def record_run(name: str) -> dict[str, np.ndarray]:
     }
 
 
-def record_stack(name: str = "three_levels") -> dict[str, np.ndarray]:
-    stack, levels, home = stack_setup()
+def record_stack(skills: dict[str, str], name: str = "three_levels") -> dict[str, np.ndarray]:
+    stack, levels, home = stack_setup(skills)
     weighted = WeightedSolver(stack)
     tasks = weighted.weigh(levels)
     rng = np.random.default_rng(0)
@@ -268,10 +284,10 @@ def record_stack(name: str = "three_levels") -> dict[str, np.ndarray]:
     return {f"stack:{name}/{k}": np.array(v) for k, v in rows.items()}
 
 
-def record_bounds() -> dict[str, np.ndarray]:
+def record_bounds(skills: dict[str, str]) -> dict[str, np.ndarray]:
     """`Stack.velocity_bounds` at random states, within the limits and past them, with
     and without acceleration limits, at 250 Hz and 1 kHz."""
-    stack, _levels, _home = stack_setup()
+    stack, _levels, _home = stack_setup(skills)
     plain = Stack(stack.tree, stack.lower, stack.upper, stack.velocity_limit)
     rng = np.random.default_rng(1)
     rows: dict[str, list[Any]] = {k: [] for k in (
@@ -299,11 +315,13 @@ def record_bounds() -> dict[str, np.ndarray]:
 def main() -> None:
     out = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
     print(f"recording with workbench from {Path(wb.__file__).parent}")
-    arrays: dict[str, np.ndarray] = {}
+    skills = skills_of(Path(wb.__file__).resolve().parent.parent / "skills")
+    arrays: dict[str, np.ndarray] = {"skills/paths": np.array(list(skills), dtype=str),
+                                     "skills/texts": np.array(list(skills.values()), dtype=str)}
     for name in RUNS:
-        arrays.update({f"run:{k}": v for k, v in record_run(name).items()})
-    arrays.update(record_stack())
-    arrays.update(record_bounds())
+        arrays.update({f"run:{k}": v for k, v in record_run(name, skills).items()})
+    arrays.update(record_stack(skills))
+    arrays.update(record_bounds(skills))
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out, **arrays)
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} KiB)")

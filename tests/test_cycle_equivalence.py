@@ -10,8 +10,9 @@ replayed into a new control loop (`ReplayRobot`: the recorded robot, not a
 stand-in for one; the plant's answers are the recorded ones), the stack is
 solved on the recorded states, and every q̇ must agree to 1e-9.
 
-If the skills library is changed on purpose (a gain, a monitor), a run records
-different readings: record the fixture again with the code before the change.
+The library is loaded from the skills/ files recorded with the fixture (the
+applications and library skills change); if the robot's descriptor or a scene
+changes (limits, geometry), record the fixture again with the code before it.
 """
 
 from __future__ import annotations
@@ -50,6 +51,12 @@ record = _recorder()
 def recorded() -> dict[str, np.ndarray]:
     with np.load(FIXTURE) as data:
         return {key: data[key] for key in data.files}
+
+
+def skills_of(recorded: dict[str, np.ndarray]) -> dict[str, str]:
+    """The skills/ folder's DSL files as they were recorded."""
+    return dict(zip(recorded["skills/paths"].tolist(), recorded["skills/texts"].tolist(),
+                    strict=True))
 
 
 class ReplayRobot(RobotInterface):
@@ -103,7 +110,8 @@ def test_a_replayed_run_commands_the_recorded_velocities(
     skill, scene, rate, timeout, xml, status, event = (
         str(v) for v in recorded[f"run:{name}/meta"])
     robot = ReplayRobot(recorded, name, float(rate))
-    loop = record.run_loop(record.load(xml), skill, scene, robot, robot.data["q"][0])
+    lib = record.load(xml, skills_of(recorded))
+    loop = record.run_loop(lib, skill, scene, robot, robot.data["q"][0])
     task_sets = [str(s) for s in robot.data["task_sets"]]
     desired_end = robot.data["desired_end"]
     seen: list[tuple[str, np.ndarray]] = []
@@ -144,8 +152,9 @@ def _restore(stack: Any, data: dict[str, np.ndarray], i: int) -> None:
 
 @pytest.mark.parametrize("method", ["hierarchical", "sequential"])
 def test_the_three_level_stack_solves_the_recorded_states_as_before(
-        three_levels: dict[str, np.ndarray], method: str) -> None:
-    stack, levels, _home = record.stack_setup()
+        recorded: dict[str, np.ndarray], three_levels: dict[str, np.ndarray],
+        method: str) -> None:
+    stack, levels, _home = record.stack_setup(skills_of(recorded))
     stack.solver.method = method
     expected = three_levels["qdot" if method == "hierarchical" else "sequential"]
     for i in range(len(expected)):
@@ -163,10 +172,10 @@ def test_the_three_level_stack_solves_the_recorded_states_as_before(
 
 
 def test_the_weighted_solve_of_the_recorded_states_is_as_before(
-        three_levels: dict[str, np.ndarray]) -> None:
+        recorded: dict[str, np.ndarray], three_levels: dict[str, np.ndarray]) -> None:
     from workbench.control import WeightedSolver
 
-    stack, levels, _home = record.stack_setup()
+    stack, levels, _home = record.stack_setup(skills_of(recorded))
     weighted = WeightedSolver(stack)
     tasks = weighted.weigh(levels)
     for i in range(len(three_levels["weighted"])):
@@ -183,7 +192,7 @@ def test_the_velocity_bounds_of_recorded_states_are_as_before(
     from workbench.control import Stack
 
     data = {k.split("/", 1)[1]: v for k, v in recorded.items() if k.startswith("bounds/")}
-    stack, _levels, _home = record.stack_setup()
+    stack, _levels, _home = record.stack_setup(skills_of(recorded))
     plain = Stack(stack.tree, stack.lower, stack.upper, stack.velocity_limit)
     past = 0
     for i, q in enumerate(data["q"]):
