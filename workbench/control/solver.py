@@ -95,6 +95,9 @@ class PrioritySolver:
         self._break_points = np.zeros(0, dtype=np.int32)
         self._sense = np.zeros(0, dtype=np.int32)
         self.last_status = 0
+        self.stacked: tuple[np.ndarray, np.ndarray] | None = None
+        """The hierarchical method's last rows, all levels stacked (J; v): arrays of that
+        solve alone, which the stack keeps for a report computed later."""
         self._batch = np.zeros((0, 0, n))
 
     def _prepare(self, rows: tuple[int, ...]) -> None:
@@ -115,6 +118,7 @@ class PrioritySolver:
             first failing solve, for the sequential method).
         """
         rows = tuple(j.shape[0] for j in jacobians)
+        self.stacked = None
         if sum(rows) == 0:
             x = np.clip(self._zeros, lower, upper)
             reports = self.level_reports(jacobians, velocities, x, names) if report else []
@@ -141,6 +145,7 @@ class PrioritySolver:
         v = np.concatenate(velocities)
         if not (np.isfinite(A).all() and np.isfinite(v).all()):
             return np.zeros(self.n), -100
+        self.stacked = (A, v)
         bu = np.concatenate((upper, v))
         bl = np.concatenate((lower, v))
         x, _, status, _ = daqp.solve(self._eye, self._zeros, A, bu, bl, self._sense,

@@ -53,8 +53,9 @@ class SolveResult:
     """What one cycle commands, and why.
 
     ``levels`` (the per-level report) is computed when first read, from the
-    rows kept with the result: the loop pays only for copying them, and a
-    trace or viewer that reads the report gets the same figures as an eager one.
+    rows kept with the result (the hierarchical solve's stacked rows, made for
+    that solve alone: nothing to copy), and a trace or viewer that reads the
+    report gets the same figures as an eager one.
     """
 
     qdot: np.ndarray
@@ -72,7 +73,12 @@ class SolveResult:
             if self._pending is None:
                 self._levels = []
             else:
-                solver, jacobians, velocities, names = self._pending
+                solver, stacked, velocity, counts, names = self._pending
+                jacobians, velocities, end = [], [], 0
+                for k in counts:  # the levels' rows, as views of the stacked ones
+                    jacobians.append(stacked[end:end + k])
+                    velocities.append(velocity[end:end + k])
+                    end += k
                 self._levels = solver.level_reports(jacobians, velocities, self.qdot, names)
                 self._pending = None
         return self._levels
@@ -298,12 +304,14 @@ class Stack:
         names = []
         for level in levels:
             if len(level) == 1:
-                jacobians.append(level[0].jacobian)
-                velocities.append(level[0].velocity)
+                task = level[0]
+                jacobians.append(task.jacobian)
+                velocities.append(task.velocity)
+                names.append((task.name,))
             else:
                 jacobians.append(np.concatenate([t.jacobian for t in level]))
                 velocities.append(np.concatenate([t.velocity for t in level]))
-            names.append(tuple(t.name for t in level))
+                names.append(tuple(t.name for t in level))
         lower, upper = self.velocity_bounds(dt)
         eager = self.report is True
         qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
@@ -314,10 +322,14 @@ class Stack:
             self.commanded += self.previous * dt
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
-        # "lazy": keep copies of this cycle's rows for a report computed when read
-        pending = (self.solver, [j.copy() for j in jacobians], [v.copy() for v in velocities],
-                   names)
-        return SolveResult(qdot, ok, text, None, pending)
+        # "lazy": keep this cycle's rows (the tasks' change) for a report computed when read
+        counts = [j.shape[0] for j in jacobians]
+        stacked = self.solver.stacked
+        if stacked is None:  # the sequential method stacks nothing: a copy
+            if not jacobians:
+                return SolveResult(qdot, ok, text, [])
+            stacked = np.concatenate(jacobians), np.concatenate(velocities)
+        return SolveResult(qdot, ok, text, None, (self.solver, *stacked, counts, names))
 
 
 def _vector(name: str, values: Sequence[float], n: int) -> np.ndarray:
