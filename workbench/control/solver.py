@@ -50,6 +50,7 @@ zero velocity -- inside the bounds whenever q is inside its limits -- and
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -61,6 +62,12 @@ _EPS = 1e-6  # regularization of a sequential level's Hessian (conditioning)
 _RANK_TOL = 1e-9  # singular values below this (times the largest, at least 1) are zero
 _MARGIN = 1e-9  # sequential levels: a bound active above stays feasible below
 _SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals of ~1e-7
+
+
+def _finite(a: np.ndarray) -> bool:
+    """Whether every entry is finite: their sum is, unless one is not (or it overflows,
+    which the exact check then settles), at half the cost of the exact check."""
+    return math.isfinite(np.add.reduce(a, None)) or bool(np.isfinite(a).all())
 
 
 @dataclass(slots=True)
@@ -128,7 +135,7 @@ class PrioritySolver:
         else:
             x, status = self._sequential(jacobians, velocities, lower, upper)
         self.last_status = status
-        if status < 0 or not np.all(np.isfinite(x)):
+        if status < 0 or not _finite(x):
             return np.zeros(self.n), False, status if status < 0 else -100, []
         np.maximum(x, lower, out=x)  # np.clip(x, lower, upper), without its Python wrapper
         np.minimum(x, upper, out=x)
@@ -143,7 +150,7 @@ class PrioritySolver:
         self._prepare(rows)
         A = np.concatenate(jacobians)
         v = np.concatenate(velocities)
-        if not (np.isfinite(A).all() and np.isfinite(v).all()):
+        if not (_finite(A) and _finite(v)):
             return np.zeros(self.n), -100
         self.stacked = (A, v)
         bu = np.concatenate((upper, v))
