@@ -33,7 +33,10 @@ Two ways (DAQP both), the same answer where the problem is well conditioned:
 
 The hierarchical mode is exact (level residuals ~1e-12 with ``primal_tol``
 1e-10), one solve instead of p + 1 with no Python between levels, and
-faster (`benchmarks/bench_control.py` times both): it is the default.
+faster (`benchmarks/bench_control.py` times both): it is the default. It
+keeps one DAQP workspace (``daqp.Model``) per structure of levels (their row
+counts), set up by its first solve, and updates its data every cycle, each
+solve starting cold as ``daqp.solve`` does.
 
 Every cycle the solver also reports each level (`LevelReport`): its rows, the
 rank it adds in the null space of the levels above (one batched SVD),
@@ -106,6 +109,7 @@ class PrioritySolver:
         """The hierarchical method's last rows, all levels stacked (J; v): arrays of that
         solve alone, which the stack keeps for a report computed later."""
         self._batch = np.zeros((0, 0, n))
+        self._model: daqp.Model | None = None
 
     def _prepare(self, rows: tuple[int, ...]) -> None:
         if rows == self._structure:
@@ -114,6 +118,7 @@ class PrioritySolver:
         points = np.cumsum((self.n, *[r for r in rows if r]))
         self._break_points = points.astype(np.int32)
         self._sense = np.zeros(int(points[-1]), dtype=np.int32)
+        self._model = None  # set up by the first solve of this structure
 
     def solve(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
               lower: np.ndarray, upper: np.ndarray, names: Sequence[tuple[str, ...]] = (),
@@ -155,9 +160,23 @@ class PrioritySolver:
         self.stacked = (A, v)
         bu = np.concatenate((upper, v))
         bl = np.concatenate((lower, v))
-        x, _, status, _ = daqp.solve(self._eye, self._zeros, A, bu, bl, self._sense,
-                                     self._break_points, **_SETTINGS)
-        return np.asarray(x, dtype=float), int(status)
+        # one DAQP workspace per structure, its data updated each cycle: daqp.solve's
+        # setup and teardown cost ~3 us a call. The zero `sense` starts every solve
+        # cold, as daqp.solve does: the same iterations, the same answer.
+        model = self._model
+        if model is None:
+            model = daqp.Model()
+            model.settings = _SETTINGS
+            flag = model.setup(self._eye, self._zeros, A, bu, bl, self._sense,
+                               self._break_points)[0]
+        else:
+            flag = model.update(A=A, bupper=bu, blower=bl, sense=self._sense)
+        if flag < 0:  # e.g. infeasible bounds: daqp.solve's exit flag, a new workspace next
+            self._model = None
+            return np.zeros(self.n), int(flag)
+        self._model = model
+        x, _, status, _ = model.solve()
+        return x, int(status)
 
     def _sequential(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
                     lower: np.ndarray, upper: np.ndarray) -> tuple[np.ndarray, int]:
