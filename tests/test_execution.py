@@ -50,7 +50,8 @@ def test_my_lin_motion_ends_10cm_above_component_1_leaving_the_rest_free(
     rel = relative(result.frames, "component_1", "grip_point")  # the plant's truth
     assert rel.translation[2] == pytest.approx(0.100, abs=1e-3)
     # x, y and the orientation were left free: only z was ever controlled
-    assert all(set(e) == {"z"} for e in result.trace.errors)
+    assert result.trace.tasks() == ["my_lin_motion.tasks.tracking_task"]
+    assert result.trace.coordinates() == ["z"]
     assert np.linalg.norm(rel.translation[:2]) > 0.05  # nothing pulled it over the part
 
 

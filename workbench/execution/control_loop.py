@@ -70,7 +70,7 @@ from ..robot import RobotDescription, RobotInterface
 from ..spec import skill_spec
 from .cause import cause_of_event, cause_of_fault
 from .result import Cause, RunResult
-from .trace import Trace
+from .trace import Trace, watches_of
 
 if TYPE_CHECKING:
     from ..control.stack import SolveResult
@@ -118,7 +118,7 @@ class ControlLoop:
             from ..control.weighted import WeightedSolver
             self.weighted = WeightedSolver(self.stack)
         self.dt = robot.period
-        self.trace = Trace()
+        self.trace = Trace(robot=self.spec.robot)
         self.cycle: Cycle | None = None
         self.event: str | None = None
         self.done = False
@@ -142,6 +142,8 @@ class ControlLoop:
         self._order: list[tuple[Skill, Any]] | None = None
         self._levels: list[list[Any]] = []
         self._path = ""
+        self._keyed: list[tuple[str, Any]] = []  # each task of _order, by the trace's name
+        self._sampled: list[tuple[str, Any]] = []  # threshold monitors the trace samples
 
     @classmethod
     def from_spec(cls, spec: SkillSpec, robot: RobotInterface, tree: FrameTree,
@@ -230,10 +232,19 @@ class ControlLoop:
     def _order_tasks(self) -> None:
         """End of phase 3, when the active skills changed (an event, a start, a refresh).
         Reads the active skills; changes the priority order of their tasks, the solver's
-        levels and the active path the trace records."""
+        levels and what the trace records: the active path, each task's name (its
+        parameter path), the monitors with thresholds."""
         self._order = self.root.task_order()
         self._levels = [[task] for _skill, task in self._order]
         self._path = self.root.active_path()
+        if self.record:
+            self._keyed = [(_task_key(skill, task), task) for skill, task in self._order]
+            self._sampled = []
+            for skill in self.root.walk():
+                if skill.active:
+                    found, sampled = watches_of(skill)
+                    self.trace.watch(found)
+                    self._sampled.extend(sampled)
 
     def _solve(self) -> SolveResult:
         """Phase 4. Reads the tasks' levels (updated in phase 2); returns q̇ and the
@@ -258,12 +269,15 @@ class ControlLoop:
             cycle.log.append(f"{self.time:.3f}: {culprit.path}: {result.status}")
         self.robot.command(qdot)
         self.last_result = result
-        if self.record:
-            errors: dict[str, float] = {}
-            for _skill, task in order:
-                errors.update(task.errors)
+        if self.record:  # each task's errors apart (a task's errors are new each cycle)
+            errors: dict[str, dict[str, float]] = {}
+            for key, task in self._keyed:  # plain loops: cheaper than comprehensions here
+                errors[key] = task.errors
+            measured: dict[str, float] = {}
+            for path, monitor in self._sampled:
+                measured[path] = monitor.measured(cycle)
             self.trace.append(self.time, self._path, cycle.state.q, qdot, cycle.wrench,
-                              errors, result)
+                              errors, result, measured)
         return raised
 
     def _dispatch_events(self, cycle: Cycle, raised: list[Raised]) -> None:
@@ -386,6 +400,14 @@ class ControlLoop:
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
                          bodies, max_wrench, message, status,
                          self.cause if status == "ended" else None)
+
+
+def _task_key(skill: Skill, task: Any) -> str:
+    """A task's name in the trace: its parameter path."""
+    for built, spec in zip(skill.tasks, skill.spec.tasks, strict=False):
+        if built is task:
+            return spec.path
+    return f"{skill.path}.tasks.{task.name}"
 
 
 def _pose(value: Any) -> dict[str, list[float]]:

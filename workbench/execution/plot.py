@@ -1,5 +1,6 @@
-"""Plots of a run's trace (matplotlib): task errors, the wrench, joint velocities,
-with the events marked — what a picture says better than numbers."""
+"""`RunResult.plot`: a run's trace in three panels (matplotlib) -- each task's errors,
+the wrench, joint velocities -- with the events marked. The plots of
+`workbench.execution.plots` say more (thresholds, limits, a timeline)."""
 
 from __future__ import annotations
 
@@ -7,13 +8,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .plots import task_label
+
 if TYPE_CHECKING:
     from .trace import Trace
 
 
 def plot_run(trace: Trace, event: str | None, sim_time: float,
              coordinates: list[str] | None = None) -> Any:
-    """Three stacked panels: task errors, force at the sensor, commanded q̇.
+    """Three stacked panels: task errors (a line per task and coordinate, only those of
+    `coordinates` if given), force at the sensor, commanded q̇.
 
     Returns the matplotlib figure (shown inline in a notebook).
 
@@ -22,13 +26,21 @@ def plot_run(trace: Trace, event: str | None, sim_time: float,
     import matplotlib.pyplot as plt
 
     t = np.asarray(trace.time)
-    names: list[str] = coordinates or sorted({c for e in trace.errors for c in e})
     fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 6))
-    for name in names:
-        axes[0].plot(t, trace.error(name), label=name)
+    lines = [(task, c) for task in trace.tasks() for c in trace.coordinates(task)
+             if coordinates is None or c in coordinates]
+    tasks = list(dict.fromkeys(task for task, _c in lines))
+    for task, c in lines:
+        if len(tasks) == 1:  # a line per coordinate
+            axes[0].plot(t, trace.error(c, task), label=c)
+            continue
+        k = tasks.index(task)  # a colour per task, named once
+        first = (task, c) == next(line for line in lines if line[0] == task)
+        axes[0].plot(t, trace.error(c, task), color=f"C{k % 10}",
+                     label=task_label(task) if first else None)
     axes[0].set_ylabel("task error")
-    if names:
-        axes[0].legend(loc="upper right", fontsize="small", ncol=min(len(names), 6))
+    if lines:
+        axes[0].legend(loc="upper right", fontsize="x-small", ncol=2 if len(tasks) > 1 else 6)
     arrays = trace.arrays()
     for i, label in enumerate(("fx", "fy", "fz")):
         axes[1].plot(t, arrays["wrench"][:, i], label=label)
@@ -37,13 +49,12 @@ def plot_run(trace: Trace, event: str | None, sim_time: float,
     axes[2].plot(t, arrays["qdot"])
     axes[2].set_ylabel("q̇ (rad/s)")
     axes[2].set_xlabel("time (s)")
-    for when, path, event in trace.events:
+    for when, path, raised in trace.events:
         for a in axes:
             a.axvline(when, color="grey", lw=0.8, ls="--")
-        axes[0].annotate(f"{path.rsplit('.', 1)[-1]}: {event}", (when, 1.0),
+        axes[0].annotate(f"{path.rsplit('.', 1)[-1]}: {raised}", (when, 1.0),
                          xycoords=("data", "axes fraction"), rotation=90, va="top",
                          ha="right", fontsize="x-small", color="grey")
-    ended = event or "timeout"
-    fig.suptitle(f"run ended with {ended} after {sim_time:.2f} s")
+    fig.suptitle(f"run ended with {event or 'timeout'} after {sim_time:.2f} s")
     fig.tight_layout()
     return fig
