@@ -156,15 +156,25 @@ class Task(mink.Task):
         self._force_components = np.array(
             [wrench_component(coordinates[i]) for i in self._force_rows], dtype=int)
         self.needs_wrench = bool(force_rows)
-        self._angles = np.array([i for i, c in enumerate(coordinates)
-                                 if c.rsplit(".", 1)[-1] in ANGLES
-                                 and i not in set(force_rows)], dtype=int)
+        self._angles = contiguous([i for i, c in enumerate(coordinates)
+                                   if c.rsplit(".", 1)[-1] in ANGLES
+                                   and i not in set(force_rows)])
         self.jacobian = np.zeros((k, 0))
         """d(coordinates)/dq at the last update (k x n_joints)."""
         self.velocity = np.zeros(k)
         """Desired coordinate velocities at the last update."""
         self.error = np.zeros(k)
         """desired - actual (or force error) at the last update, as an array."""
+        # per cycle: views of error and velocity made once (consecutive rows: a slice)
+        self._wrapped: np.ndarray | None = None  # the angle errors, wrapped in place
+        if isinstance(self._angles, slice):
+            n = self._angles.stop - self._angles.start
+            self._wrapped = self.error[self._angles]
+            self._pi, self._two_pi = np.full(n, np.pi), np.full(n, 2.0 * np.pi)
+        self._calls = [(controller.velocity, self.error[rows], self.velocity[rows])
+                       for rows, controller in self._groups if isinstance(rows, slice)]
+        self._scattered = [(rows, controller) for rows, controller in self._groups
+                           if not isinstance(rows, slice)]
         self.errors: dict[str, float] = dict.fromkeys(coordinates, 0.0)
         """``{coordinate: desired - actual}`` at the last update (see module doc)."""
         self.dt = 0.0
@@ -202,7 +212,12 @@ class Task(mink.Task):
         index = self.index
         error = self.error
         np.subtract(self.desired, state.values[index], out=error)
-        if self._angles.size:
+        wrapped = self._wrapped
+        if wrapped is not None:  # wrap(), in place: the same operations
+            np.add(wrapped, self._pi, out=wrapped)
+            np.remainder(wrapped, self._two_pi, out=wrapped)
+            np.subtract(wrapped, self._pi, out=wrapped)
+        elif self._angles.size:
             error[self._angles] = wrap(error[self._angles])
         if self._force_rows.size:
             if wrench is None:
@@ -210,14 +225,13 @@ class Task(mink.Task):
                                      "wrench at the feature frame", self.where)
             error[self._force_rows] = (self.desired[self._force_rows]
                                        - wrench[self._force_components])
+        for controller_velocity, group_error, out in self._calls:
+            controller_velocity(group_error, dt, out)  # views into error and velocity
         velocity = self.velocity
-        for rows, controller in self._groups:
-            if isinstance(rows, slice):
-                controller.velocity(error[rows], dt, velocity[rows])  # a view
-            else:
-                out = velocity[rows]
-                controller.velocity(error[rows], dt, out)
-                velocity[rows] = out
+        for rows, controller in self._scattered:  # rows not consecutive: copies
+            out = velocity[rows]
+            controller.velocity(error[rows], dt, out)
+            velocity[rows] = out
         self.jacobian = state.jacobian[index]
         self.dt = dt
         self.errors = dict(zip(self.coordinates, error.tolist(), strict=True))
