@@ -132,7 +132,23 @@ class FrameTree:
                 body = int(m.site_bodyid[i])
                 self._frames[name] = Frame(name, "site", body, bool(weld[body] == 0),
                                             site_rotations[i], self.data.site_xpos[i])
+        self.evaluations: dict[int, object] = {}
+        """What was evaluated at the current configuration, by `evaluation_token`
+        (kinematic loops of the same chains share one evaluation a cycle); emptied by
+        `update` and when a frame is removed."""
+        self._tokens: dict[tuple[object, ...], int] = {}
+        self._issued = 0
         self.update()
+
+    def evaluation_token(self, key: tuple[object, ...]) -> int:
+        """A number for `key` (what an evaluation depends on besides the configuration,
+        frames by their ``id``), the same for equal keys, never reused: the index of
+        `evaluations`. A removed frame's keys are forgotten (its id may come again)."""
+        token = self._tokens.get(key)
+        if token is None:
+            token = self._tokens[key] = self._issued
+            self._issued += 1
+        return token
 
     # -- configuration -------------------------------------------------------
 
@@ -180,6 +196,7 @@ class FrameTree:
                     f"arm joints or the model's {self.model.nq} positions")
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_comPos(self.model, self.data)  # cdof, subtree_com: for mj_jac
+        self.evaluations.clear()
 
     # -- frames ---------------------------------------------------------------
 
@@ -251,6 +268,10 @@ class FrameTree:
             raise WorkbenchError(f"frame {name!r} is the parent of "
                                  f"{', '.join(map(repr, children))}; remove those first")
         del self._frames[name]
+        self.evaluations.clear()
+        gone = id(frame)
+        self._tokens = {k: t for k, t in self._tokens.items()
+                        if not any(isinstance(part, tuple) and gone in part for part in k)}
 
     def check(self, name: str) -> None:
         """Raise `WorkbenchError` (with close matches) if `name` is not a frame."""

@@ -50,7 +50,7 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import WorkbenchError
-from .chains import Chain, JointChain, PoseChain
+from .chains import CartesianChain, Chain, CylindricalChain, JointChain, PoseChain, SphericalChain
 from .frames import FrameTree
 
 WRENCH_COMPONENTS = ("fx", "fy", "fz", "tx", "ty", "tz")
@@ -58,6 +58,9 @@ WRENCH_COMPONENTS = ("fx", "fy", "fz", "tx", "ty", "tz")
 
 PAIRED_COORDINATES = ("x", "y", "z", "roll", "pitch", "yaw")
 """The feature coordinate each wrench component pairs with (same order: x-fx, ..., yaw-tz)."""
+
+_SHARED = (CartesianChain, CylindricalChain, SphericalChain, JointChain)
+"""Chain classes whose evaluation depends on their frames alone (two loops share it)."""
 
 
 class LoopState(NamedTuple):
@@ -149,6 +152,7 @@ class KinematicLoop:
         self.coordinates: tuple[str, ...] = spec.coordinates
         """Names of the feature coordinates, in the order of `evaluate`'s values."""
         self._parts: list[tuple[Chain, slice, object]] = []
+        self._token: int | None = None  # attached: the tree's index of its evaluations
         self._wrench_chain = next((c for c in reversed(self.feature_chains)
                                    if c.is_feature and isinstance(c, PoseChain)), None)
 
@@ -168,7 +172,23 @@ class KinematicLoop:
                 n, frames = len(selection), selection
             self._parts.append((chain, slice(start, start + n), frames))
             start += n
+        self._token = tree.evaluation_token(self._key())
         return self
+
+    def _key(self) -> tuple[object, ...]:
+        """What the evaluation depends on besides the configuration: loops with equal
+        keys (the same coordinates from the same kinds of chain over the same frames,
+        which the loop holds) share their evaluation. A chain of another class keys by
+        itself (it may carry parameters of its own)."""
+        parts: list[object] = []
+        for chain, _rows, frames in self._parts:
+            kind: object = type(chain) if type(chain) in _SHARED else chain
+            if isinstance(chain, PoseChain):
+                base, tip = frames  # type: ignore[misc]
+                parts.append((kind, id(base), id(tip)))
+            else:
+                parts.append((kind, tuple(frames.tolist())))  # type: ignore[attr-defined]
+        return (self.coordinates, *parts)
 
     @classmethod
     def of_joints(cls, tree: FrameTree, joints: Sequence[str] | None = None, *,
@@ -193,9 +213,16 @@ class KinematicLoop:
     def evaluate(self) -> LoopState:
         """chi, names and d(chi)/dq at the tree's current configuration.
 
-        The arrays are new on every call (safe to keep).
+        The arrays are read-only, made once per configuration (`FrameTree.update`)
+        and shared by the loops of the same chains and frames (the skills of a
+        concurrency over one tool and target): safe to keep, the next configuration
+        gets new ones.
         """
         tree = self.tree
+        memo = tree.evaluations
+        state = memo.get(self._token)  # type: ignore[arg-type]
+        if state is not None:
+            return state  # type: ignore[return-value]
         n = len(self.coordinates)
         values = np.empty(n)
         jacobian = np.empty((n, tree.n_joints))
@@ -210,7 +237,12 @@ class KinematicLoop:
                 values[rows] = tree.data.qpos[tree.qpos_index][selected]  # type: ignore[index]
                 jacobian[rows] = 0.0
                 jacobian[rows, selected] = np.eye(len(selected))  # type: ignore[arg-type]
-        return LoopState(values, self.coordinates, jacobian)
+        values.flags.writeable = False  # shared: nobody changes them
+        jacobian.flags.writeable = False
+        state = LoopState(values, self.coordinates, jacobian)
+        if self._token is not None:
+            memo[self._token] = state
+        return state
 
     def feature_frame(self) -> pin.SE3:
         """World pose of the feature frame: tool origin, target axes (see module doc)."""
