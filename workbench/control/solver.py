@@ -105,6 +105,8 @@ class PrioritySolver:
         self._break_points = np.zeros(0, dtype=np.int32)
         self._sense = np.zeros(0, dtype=np.int32)
         self.last_status = 0
+        self.rows: tuple[int, ...] = ()
+        """The row count of each level of the last solve (the same tuple while they stay)."""
         self.stacked: tuple[np.ndarray, np.ndarray] | None = None
         """The hierarchical method's last rows, all levels stacked (J; v): arrays of that
         solve alone, which the stack keeps for a report computed later."""
@@ -130,6 +132,8 @@ class PrioritySolver:
             first failing solve, for the sequential method).
         """
         rows = tuple(j.shape[0] for j in jacobians)
+        if rows != self.rows:
+            self.rows = rows
         self.stacked = None
         if sum(rows) == 0:
             x = np.clip(self._zeros, lower, upper)

@@ -64,23 +64,31 @@ class SolveResult:
     status: str
     """``"optimal"``, or what failed (the coordination layer raises ``error``)."""
     _levels: list[LevelReport] | None = None
-    _pending: tuple[Any, ...] | None = field(default=None, repr=False)
+    # the report's inputs, until it is read: slots, not a tuple, so that a trace keeping
+    # every cycle's result keeps one new object a cycle (fewer for the garbage collector)
+    _solver: PrioritySolver | None = field(default=None, repr=False)
+    _stacked: np.ndarray | None = field(default=None, repr=False)
+    _velocity: np.ndarray | None = field(default=None, repr=False)
+    _counts: Sequence[int] = field(default=(), repr=False)
+    _names: Sequence[tuple[str, ...]] = field(default=(), repr=False)
 
     @property
     def levels(self) -> list[LevelReport]:
         """Per task level, highest first (see `LevelReport`)."""
         if self._levels is None:
-            if self._pending is None:
+            if self._solver is None:
                 self._levels = []
             else:
-                solver, stacked, velocity, counts, names = self._pending
+                stacked, velocity = self._stacked, self._velocity
+                assert stacked is not None and velocity is not None
                 jacobians, velocities, end = [], [], 0
-                for k in counts:  # the levels' rows, as views of the stacked ones
+                for k in self._counts:  # the levels' rows, as views of the stacked ones
                     jacobians.append(stacked[end:end + k])
                     velocities.append(velocity[end:end + k])
                     end += k
-                self._levels = solver.level_reports(jacobians, velocities, self.qdot, names)
-                self._pending = None
+                self._levels = self._solver.level_reports(jacobians, velocities, self.qdot,
+                                                          self._names)
+                self._solver = self._stacked = self._velocity = None
         return self._levels
 
 
@@ -138,6 +146,7 @@ class Stack:
         self._gap = np.zeros(n)
         self._ones = np.ones((2, n))
         self._cached: tuple[Any, ...] = (None, None, None)
+        self._names: list[tuple[str, ...]] = []
         self.bounds = (self._bounds[0], self._bounds[1])
         """The q̇ bounds of the last solve (lower, upper)."""
 
@@ -307,11 +316,14 @@ class Stack:
                 task = level[0]
                 jacobians.append(task.jacobian)
                 velocities.append(task.velocity)
-                names.append((task.name,))
+                names.append(task.level_name)
             else:
                 jacobians.append(np.concatenate([t.jacobian for t in level]))
                 velocities.append(np.concatenate([t.velocity for t in level]))
                 names.append(tuple(t.name for t in level))
+        if names != self._names:  # the same list while the levels stay (results share it)
+            self._names = names
+        names = self._names
         lower, upper = self.velocity_bounds(dt)
         eager = self.report is True
         qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
@@ -323,13 +335,13 @@ class Stack:
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
         # "lazy": keep this cycle's rows (the tasks' change) for a report computed when read
-        counts = [j.shape[0] for j in jacobians]
         stacked = self.solver.stacked
         if stacked is None:  # the sequential method stacks nothing: a copy
             if not jacobians:
                 return SolveResult(qdot, ok, text, [])
             stacked = np.concatenate(jacobians), np.concatenate(velocities)
-        return SolveResult(qdot, ok, text, None, (self.solver, *stacked, counts, names))
+        return SolveResult(qdot, ok, text, None, self.solver, stacked[0], stacked[1],
+                           self.solver.rows, names)
 
 
 def _vector(name: str, values: Sequence[float], n: int) -> np.ndarray:

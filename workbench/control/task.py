@@ -137,6 +137,8 @@ class Task(mink.Task):
                where: str | None, nv: int | None, dofs: Sequence[int] | slice | None) -> None:
         self.loop = loop
         self.name = name
+        self.level_name = (name,)
+        """The names of a level of this task alone (made once: the stack's report reads it)."""
         self.where = where
         self.coordinates: tuple[str, ...] = coordinates
         k = len(coordinates)
