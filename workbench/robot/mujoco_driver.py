@@ -67,6 +67,9 @@ class MujocoRobot(RobotInterface):
         self.position_limits = world.position_limits.copy()
         self._vneg = -self.velocity_limit
         self._data = world.data
+        # per cycle: the data's arrays fetched once (each attribute read makes a new view)
+        self._qpos, self._qvel = world.data.qpos, world.data.qvel
+        self._clipped = np.zeros(len(self.joints))  # the command, clipped (held by the world)
         self._gripper = world.gripper
         self._qsl, self._dsl = world.arm_qpos, world.arm_dofs
         self.seed = int(seed)
@@ -80,6 +83,7 @@ class MujocoRobot(RobotInterface):
         if not (noise >= 0).all():
             raise WorkbenchError("wrench_noise must be >= 0")
         self._noise, self._bias = noise, bias
+        self._noisy = bool(noise.any())
         self._start_sensor()
 
     def reset(self) -> None:
@@ -94,26 +98,29 @@ class MujocoRobot(RobotInterface):
     def _sample_wrench(self) -> None:
         w = self.world.true_wrench()
         w += self._bias
-        if self._noise.any():
+        if self._noisy:
             w += self._rng.normal(0.0, 1.0, 6) * self._noise
         self._wrench = w
 
     # ------------------------------------------------------------- RobotInterface
 
     def read(self) -> RobotState:
-        d = self._data
-        return RobotState(d.time, d.qpos[self._qsl].copy(), d.qvel[self._dsl].copy(),
-                          self._wrench.copy(), self.world.inputs(), self._gripper.opening())
+        return RobotState(self._data.time, self._qpos[self._qsl].copy(),
+                          self._qvel[self._dsl].copy(), self._wrench.copy(),
+                          self.world.inputs(), self._gripper.opening())
 
     def command(self, qdot: np.ndarray) -> None:
         qdot = np.asarray(qdot, dtype=float)
         if qdot.shape != self._vneg.shape:
             raise WorkbenchError(f"joint velocity command must have shape ({len(self.joints)},), "
                                  f"not {qdot.shape}")
-        if not math.isfinite(float(qdot.sum())):   # any NaN or ±inf
+        if not math.isfinite(np.add.reduce(qdot)):   # any NaN or ±inf
             self.world.set_arm_velocity(np.zeros(len(self.joints)))
             raise WorkbenchError("joint velocity command is not finite; commanded zero")
-        self.world.set_arm_velocity(np.minimum(np.maximum(qdot, self._vneg), self.velocity_limit))
+        clipped = self._clipped
+        np.maximum(qdot, self._vneg, out=clipped)
+        np.minimum(clipped, self.velocity_limit, out=clipped)
+        self.world.set_arm_velocity(clipped)
 
     def set_output(self, name: str, value: bool) -> None:
         self.world.set_output(name, value)
