@@ -153,6 +153,7 @@ class KinematicLoop:
         """Names of the feature coordinates, in the order of `evaluate`'s values."""
         self._parts: list[tuple[Chain, slice, object]] = []
         self._token: int | None = None  # attached: the tree's index of its evaluations
+        self._single: tuple[PoseChain, object, object] | None = None  # one pose chain
         self._wrench_chain = next((c for c in reversed(self.feature_chains)
                                    if c.is_feature and isinstance(c, PoseChain)), None)
 
@@ -173,6 +174,10 @@ class KinematicLoop:
             self._parts.append((chain, slice(start, start + n), frames))
             start += n
         self._token = tree.evaluation_token(self._key())
+        self._single = None
+        if len(self._parts) == 1 and isinstance(self._parts[0][0], PoseChain):
+            chain, _rows, (base, tip) = self._parts[0]  # type: ignore[misc]
+            self._single = (chain, base, tip)
         return self
 
     def _key(self) -> tuple[object, ...]:
@@ -226,6 +231,12 @@ class KinematicLoop:
         n = len(self.coordinates)
         values = np.empty(n)
         jacobian = np.empty((n, tree.n_joints))
+        single = self._single
+        if single is not None:  # one pose chain: no slicing, no dispatch
+            chain, base, tip = single
+            twist_jac, rotation, translation = tree.relative_jacobian_and_pose(base, tip)
+            chain.evaluate(rotation, translation, twist_jac, values, jacobian)
+            return self._keep(memo, values, jacobian)
         for chain, rows, frames in self._parts:
             if isinstance(chain, PoseChain):
                 base, tip = frames  # type: ignore[misc]
@@ -237,6 +248,10 @@ class KinematicLoop:
                 values[rows] = tree.data.qpos[tree.qpos_index][selected]  # type: ignore[index]
                 jacobian[rows] = 0.0
                 jacobian[rows, selected] = np.eye(len(selected))  # type: ignore[arg-type]
+        return self._keep(memo, values, jacobian)
+
+    def _keep(self, memo: dict[int, object], values: np.ndarray,
+              jacobian: np.ndarray) -> LoopState:
         values.flags.writeable = False  # shared: nobody changes them
         jacobian.flags.writeable = False
         state = LoopState(values, self.coordinates, jacobian)
