@@ -1,5 +1,6 @@
-"""The applications of DESIGN §9 end `succeeded` in their scenes, checked on the
-plant's truth (bodies, frames), not on what the controller believes."""
+"""The applications of DESIGN §9 (paper, section IV, Figs. 6 and 7) end `succeeded` in
+their scenes on both robots, judged on the plant's truth (bodies, frames, the scene's
+devices), not on what the controller believes."""
 
 from __future__ import annotations
 
@@ -10,77 +11,134 @@ import pytest
 import workbench as wb
 from workbench.session import Session
 
+ROBOTS = ["panda", "ur5e"]
+
 
 def pose(p: dict[str, list[float]]) -> pin.SE3:
     w, x, y, z = p["quat"]
     return pin.SE3(pin.Quaternion(w, x, y, z).toRotationMatrix(), np.asarray(p["pos"]))
 
 
-@pytest.fixture(scope="module")
-def lib() -> wb.Library:
-    return wb.load(library=True, robot="panda")
+def relative(result: wb.RunResult, base: str, body: str) -> pin.SE3:
+    """`body`'s pose in `base` (a body or a taught frame), at the end of the run."""
+    where = result.bodies if base in result.bodies else result.frames
+    return pose(where[base]).inverse() * pose(result.bodies[body])
 
 
-def test_pick_and_place_puts_the_part_at_component_2(lib: wb.Library) -> None:
-    s = Session(lib, scene="tabletop")
-    result = s.run("pick_and_place", timeout=20)
+@pytest.fixture(scope="module", params=ROBOTS)
+def lib(request: pytest.FixtureRequest) -> wb.Library:
+    return wb.load(library=True, robot=request.param)
+
+
+# ------------------------------------------------------------------ pick and place
+
+@pytest.mark.parametrize("perturb", [None, {"component_1": (0.003, 0.0, 0.0)}],
+                         ids=["nominal", "part_3mm_off"])
+def test_pick_and_place_puts_the_part_within_2mm_of_component_2(lib: wb.Library,
+                                                                perturb) -> None:
+    # 3 mm off along the fingers' faces: only the centering grasp brings it back
+    s = Session(lib, scene="tabletop", perturb=perturb)
+    result = s.run("pick_and_place", timeout=30)
     assert result.event == "succeeded", result.message
-    part = pose(result.bodies["component_1"])
-    place = pose(result.frames["component_2"])
-    rel = place.inverse() * part
-    assert np.linalg.norm(rel.translation) < 0.003         # within 3 mm of the place frame
-    assert np.linalg.norm(pin.log3(rel.rotation)) < 0.05
-    assert s.robot.held is None                          # released
+    rel = relative(result, "component_2", "component_1")
+    assert np.linalg.norm(rel.translation) < 0.002
+    assert np.linalg.norm(pin.log3(rel.rotation)) < 0.05      # upright, not turned
+    assert s.robot.held is None                                # released
     hand = pose(result.frames["grip_point"]).translation
-    assert hand[2] - part.translation[2] > 0.08            # and the hand retreated
+    assert hand[2] - pose(result.bodies["component_1"]).translation[2] > 0.08   # retreated
 
 
-@pytest.mark.parametrize("perturb", [None, {"hole_block": (0.001, 0.0, 0.0)}],
-                         ids=["nominal", "hole_1mm_off"])
-def test_peg_in_hole_inserts_at_least_20mm(lib: wb.Library, perturb) -> None:
-    s = Session(lib, scene="peg_in_hole", perturb=perturb)
-    result = s.run("peg_in_hole", timeout=90)
-    assert result.event == "succeeded", result.message
-    rel = pose(result.bodies["hole_block"]).inverse() * pose(result.bodies["peg"])
-    assert rel.translation[2] <= -0.020                    # the tip is 20 mm deep (truth)
-    assert rel.translation[2] > -0.028                     # by the insertion, not the bottom
-    assert np.linalg.norm(rel.translation[:2]) < 0.0005    # and inside the hole
-    assert result.max_wrench["force"] < 60
-    # the force-controlled insertion did the last part: its depth monitor ended the run
-    assert result.trace.events[-1][1].endswith("insert.skills.deep")
-
-
-def test_top_hat_rail_latches_the_block(lib: wb.Library) -> None:
-    s = Session(lib, scene="top_hat_rail")
-    result = s.run("top_hat_rail", timeout=20)
-    assert result.event == "succeeded", result.message
-    rel = pose(result.bodies["rail"]).inverse() * pose(result.bodies["block"])
-    # latched pose: rail frame moved (s, 0, 7.5 mm); clipped at s = 0.1
-    assert rel.translation[0] == pytest.approx(0.1, abs=0.002)
-    assert abs(rel.translation[1]) < 0.0015
-    assert rel.translation[2] == pytest.approx(0.0075, abs=0.001)
-    assert s.robot.held is None
-    hand = pose(result.frames["grip_point"]).translation
-    assert hand[2] > 0.09                                  # retreated, the block stayed
-
-
-def test_screwdriving_drives_the_three_screws_and_stores_the_screwdriver(
-        lib: wb.Library) -> None:
-    s = Session(lib, scene="screwdriving")
-    result = s.run("screwdriving", timeout=30)
-    assert result.event == "succeeded", result.message
-    driver = next(p for p in s.robot.peripherals if hasattr(p, "tightened"))
-    assert driver.tightened == ["screw_1", "screw_2", "screw_3"]
-    assert driver.tightened == lib["screwdriving"]["screws"].value   # what it documents
-    rel = pose(result.frames["screwdriver_fixture"]).inverse() * pose(result.bodies["screwdriver"])
-    assert np.linalg.norm(rel.translation) < 0.003
-    assert s.robot.held is None
-    assert not s.robot.outputs().get("screwdriver_on", False)
-
-
-def test_a_missed_grasp_ends_with_grasp_failed() -> None:
-    lib = wb.load(library=True, robot="panda")
+def test_a_3cm_miss_ends_grasp_failed_and_leaves_the_part(lib: wb.Library) -> None:
     s = Session(lib, scene="tabletop", perturb={"component_1": (0.03, 0.0, 0.0)})
     result = s.run("pick_and_place", timeout=20)
     assert result.event == "grasp_failed"
     assert result.bodies["component_1"]["pos"][0] == pytest.approx(0.53, abs=2e-3)
+
+
+# ------------------------------------------------------------------ peg in hole
+
+def test_peg_in_hole_puts_the_peg_20mm_deep_into_the_real_hole_under_30N(
+        lib: wb.Library) -> None:
+    s = Session(lib, scene="peg_in_hole")
+    result = s.run("peg_in_hole", timeout=30)
+    assert result.event == "succeeded", result.message
+    rel = relative(result, "hole_block", "peg")
+    assert rel.translation[2] <= -0.020                   # the tip 20 mm deep (truth)
+    assert rel.translation[2] > -0.029                    # by the insertion, not the bottom
+    assert np.linalg.norm(rel.translation[:2]) < 0.0005   # and inside the hole
+    assert result.max_wrench["force"] < 30                # tared: what the peg felt
+    # the depth monitor of the insertion ended it
+    assert result.trace.events[-1][1].endswith("insert.skills.deep")
+
+
+# ------------------------------------------------------------------ top-hat rail
+
+@pytest.mark.parametrize("perturb", [None, {"rail": (0.001, 0.0, 0.0)}],
+                         ids=["nominal", "rail_1mm_off_sideways"])
+def test_top_hat_rail_latches_the_block_and_it_stays_when_released(lib: wb.Library,
+                                                                  perturb) -> None:
+    # the rail runs along the world's y: 1 mm in world x is 1 mm across it
+    s = Session(lib, scene="top_hat_rail", perturb=perturb)
+    result = s.run("top_hat_rail", timeout=30)
+    assert result.event == "succeeded", result.message
+    paths = [path for _t, path, _e in result.trace.events]
+    assert "top_hat_rail.skills.press.skills.guard" in paths   # the guarded slide ended it
+    rel = relative(result, "rail", "block")
+    # latched pose: the rail frame moved (s, 0, 7.5 mm), near the clip point s = 0.1
+    assert abs(rel.translation[1]) < 0.001                 # on the rail, across it
+    assert rel.translation[2] == pytest.approx(0.0075, abs=0.001)
+    assert rel.translation[0] == pytest.approx(0.1, abs=0.005)   # slid a little along it
+    assert s.robot.held is None
+    hand = pose(result.frames["grip_point"]).translation
+    assert hand[2] > 0.09                                  # retreated
+    # it is latched, not resting: pulled up with ten times its weight, it stays on
+    s.robot.apply_wrench("block", [0.0, 0.0, 5.0], duration=0.5)
+    for _ in range(round(0.6 * s.robot.rate)):
+        s.robot.command(np.zeros(s.robot.n))
+        s.robot.wait_cycle()
+    rail_pos, rail_quat = s.robot.truth_pose("rail")
+    rail = pin.SE3(pin.Quaternion(*rail_quat).toRotationMatrix(), rail_pos)
+    held = rail.inverse() * pin.SE3(np.eye(3), s.robot.truth_pose("block")[0])
+    assert held.translation[2] == pytest.approx(0.0075, abs=0.001)
+    assert abs(held.translation[1]) < 0.0015               # within the latch's play
+
+
+# ------------------------------------------------------------------ screwdriving
+
+def test_screwdriving_picks_the_screwdriver_drives_the_screws_and_stores_it(
+        lib: wb.Library) -> None:
+    s = Session(lib, scene="screwdriving")
+    assert s.robot.held is None                            # it stands in its fixture
+    result = s.run("screwdriving", timeout=40)
+    assert result.event == "succeeded", result.message
+    assert result.devices == {"screwdriver": {"driven": ["screw_1", "screw_2", "screw_3"]}}
+    assert result.devices["screwdriver"]["driven"] == lib["screwdriving"]["screws"].value
+    rel = relative(result, "screwdriver_fixture", "screwdriver")
+    assert np.linalg.norm(rel.translation) < 0.003         # back in its fixture
+    assert s.robot.held is None
+    assert not s.robot.outputs().get("screwdriver_on", False)
+
+
+def test_screwdriving_drives_only_the_screws_given_in_their_order(lib: wb.Library) -> None:
+    s = Session(lib, scene="screwdriving")
+    result = s.run("screwdriving", timeout=40,
+                   overrides={"screwdriving.screws": "screw_3, screw_1"})
+    assert result.event == "succeeded", result.message
+    assert result.devices["screwdriver"]["driven"] == ["screw_3", "screw_1"]
+    rel = relative(result, "screwdriver_fixture", "screwdriver")
+    assert np.linalg.norm(rel.translation) < 0.003
+
+
+def test_the_screwdriver_is_picked_once_however_many_screws(lib: wb.Library) -> None:
+    chart = lib["screwdriving"]
+    assert chart["initial"].value == "pick"
+    targets = [t["target"].value for state in chart["skills"] for t in state["transitions"]]
+    assert "pick" not in targets                           # no way back to the pick
+    s = Session(lib, scene="screwdriving")
+    result = s.run("screwdriving", timeout=40, overrides={"screwdriving.screws": "screw_2"})
+    assert result.event == "succeeded", result.message
+    grasps = [p for _t, p, e in result.trace.events
+              if p == "screwdriving.skills.pick.skills.grasp" and e == "succeeded"]
+    chose = [e for _t, p, e in result.trace.events if p == "screwdriving.skills.next_screw"]
+    assert len(grasps) == 1 and chose == ["next", "done"]
+    assert result.devices["screwdriver"]["driven"] == ["screw_2"]

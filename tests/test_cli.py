@@ -21,7 +21,8 @@ def test_run_json_reports_event_frames_bodies_and_peak_wrench() -> None:
     proc = workbench("run", str(DATA / "usage.xml"), "--skill", "my_lin_motion", "--json")
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout)
-    assert set(out) == {"event", "sim_time", "cycles", "frames", "bodies", "max_wrench"}
+    assert set(out) == {"event", "sim_time", "cycles", "frames", "bodies", "max_wrench",
+                        "devices"}
     assert out["event"] == "succeeded" and out["cycles"] > 10
     assert {"grip_point", "component_1", "component_2", "robot.ee_link"} <= set(out["frames"])
     assert set(out["bodies"]) == {"component_1"}
@@ -30,6 +31,7 @@ def test_run_json_reports_event_frames_bodies_and_peak_wrench() -> None:
     grip, part = out["frames"]["grip_point"]["pos"], out["frames"]["component_1"]["pos"]
     assert grip[2] - part[2] == pytest.approx(0.1, abs=1e-3)
     assert set(out["max_wrench"]) == {"force", "torque"}
+    assert out["devices"] == {}                                 # the tabletop has none
 
 
 def test_run_defaults_to_the_files_last_skill_and_perturbs_a_body(tmp_path: Path) -> None:

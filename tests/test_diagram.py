@@ -212,14 +212,17 @@ def test_a_sequence_chains_its_states_on_succeeded_and_ends_with_its_last() -> N
 def test_a_statechart_draws_its_transitions_and_the_events_it_leaves_unhandled() -> None:
     lib = wb.load(APPS / "screwdriving.xml", library=True)
     d = wb.diagram(lib["screwdriving"])
-    assert d.chart.initial == ("screwdriving/screw_1",)
-    assert edges_of(d, "screwdriving/screw_1") == {
-        "succeeded": ("screwdriving/screw_2", None, False),       # written in the DSL
+    assert d.chart.initial == ("screwdriving/pick",)
+    assert edges_of(d, "screwdriving/drive") == {
+        "succeeded": ("screwdriving/next_screw", None, False),    # written in the DSL
         "screw_timeout": (None, "screw_timeout", True)}           # unhandled: ends the chart
+    assert edges_of(d, "screwdriving/next_screw") == {       # the choice of Fig. 7
+        "next": ("screwdriving/drive", None, False),
+        "done": ("screwdriving/place_back", None, False)}
     assert edges_of(d, "screwdriving/place_back") == {"succeeded": (None, "succeeded", False)}
-    assert edges_of(d, "screwdriving/screw_2/wait_tight")["screw_timeout"] == (
+    assert edges_of(d, "screwdriving/drive/wait_tight")["screw_timeout"] == (
         None, "screw_timeout", True)
-    assert set(d.chart.outcomes) == {"succeeded", "screw_timeout"}
+    assert set(d.chart.outcomes) == {"succeeded", "screw_timeout", "grasp_failed"}
 
 
 def test_a_concurrency_enters_all_its_states_and_ends_with_the_first_event(

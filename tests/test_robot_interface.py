@@ -234,6 +234,13 @@ def test_screwdriver_peripheral_tightens_at_a_screw_only():
     screwdriver = robot.peripherals[0]
     assert isinstance(screwdriver, Screwdriver)
     assert robot.read().inputs == {"screw_tight": False}
+    fixture = robot.truth_pose("screwdriver_fixture")[0]   # the screwdriver stands there
+    _goto(robot, fixture + [0, 0, 0.1], 1.5)
+    _goto(robot, fixture, 1.0)                              # fingers around the handle
+    robot.gripper(robot.info.gripper_closed)
+    _run(robot, 0.5)
+    assert robot.held == "screwdriver"
+    _goto(robot, fixture + [0, 0, 0.1], 1.5)                # out of the fixture
     screw = robot.truth_pose("screw_2")[0]
     _goto(robot, screw + [0.006, 0, 0.01], 1.5)          # off to the side: nothing
     robot.set_output("screwdriver_on", True)

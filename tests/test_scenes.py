@@ -13,6 +13,7 @@ from workbench.sim import (
     bodies,
     build_kinematic_model,
     build_plant,
+    finger_joints,
     list_robots,
     list_scenes,
     reset_to_home,
@@ -23,7 +24,9 @@ from workbench.sim import (
 
 ROBOTS = ["panda", "ur5e"]
 SCENES = ["tabletop", "peg_in_hole", "top_hat_rail", "screwdriving"]
-HELD = {"peg_in_hole": "peg", "top_hat_rail": "block", "screwdriving": "screwdriver"}
+HELD = {"peg_in_hole": "peg", "top_hat_rail": "block"}
+RESTING = {"tabletop": ("component_1", "component_1"),          # body, taught frame it is at
+           "screwdriving": ("screwdriver", "screwdriver_fixture")}
 DESIGN_FRAMES = {
     "tabletop": ["grip_point", "component_1", "component_2"],
     "peg_in_hole": ["grip_point", "hole"],
@@ -89,9 +92,14 @@ def test_plant_settles_with_the_arm_held_and_the_part_in_the_gripper(plants, rob
     if held:
         assert np.linalg.norm(held_in_hand() - start) < 1e-3
     else:
-        # the loose part rests on the table where it was put
-        part = data.body("component_1").xpos
-        assert np.allclose(part, data.site("component_1").xpos, atol=1e-3)
+        # the loose part rests where it was put (the screwdriver in its fixture), the
+        # gripper open and holding nothing
+        body, frame = RESTING[scene]
+        assert np.allclose(data.body(body).xpos, data.site(frame).xpos, atol=1e-3)
+        assert not any(data.eq_active[e] for e in range(model.neq)
+                       if model.eq_type[e] == mujoco.mjtEq.mjEQ_WELD)
+        opening = [data.qpos[model.jnt_qposadr[j]] for j in finger_joints(model, info)]
+        assert np.allclose(opening, info.gripper_open, atol=1e-3)
 
 
 @pytest.mark.parametrize("scene", SCENES)

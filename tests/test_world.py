@@ -44,4 +44,6 @@ def test_a_world_takes_a_description_and_reports_its_truth():
     assert set(frames) == {"grip_point", "hole", "robot.ee_link"}
     assert set(bodies) == {"peg", "hole_block"}
     assert np.allclose(bodies["peg"][0], frames["grip_point"][0], atol=1e-9)
-    assert world.max_wrench["force"] == pytest.approx(np.linalg.norm(world.true_wrench()[:3]))
+    # the peak is of the tared reading (DESIGN §11): the held peg's weight is not a contact
+    assert np.linalg.norm(world.true_wrench()[:3]) > 5.0
+    assert world.max_wrench == {"force": 0.0, "torque": 0.0}

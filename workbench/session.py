@@ -163,12 +163,14 @@ class Session:
 
     def _drawn(self, result: RunResult | None = None) -> RunResult | None:
         """After run, resume, step or stop: the last frame recorded and drawn, and the
-        recording so far in the result."""
+        recording so far and what the scene's devices did in the result."""
         runner = self.runner
         if runner is not None and self._recorder is not None:
             self._recorder.record(runner)
             if result is not None:
                 result.recording = self._recorder.recording.copy()
+        if result is not None:
+            result.devices = self.robot.world.devices()
         if self._live is not None:
             self._live.publish(runner)
         return result

@@ -1,7 +1,7 @@
 <!--
-  screwdriving: a screwdriver (held at start) and a plate with three screw
-  holes; a fixture stores the screwdriver.  Plate and fixture are built from
-  boxes, fixed to the table.
+  screwdriving: a screwdriver standing in its fixture at the start (DESIGN
+  section 9, paper Fig. 7) and a plate with three screw holes.  Plate and
+  fixture are built from boxes, fixed to the table; the gripper starts open.
 
   Screwdriver: origin at its bit tip, z along its axis towards the handle;
   shaft 70 mm (r 3 mm), handle 24 x 24 x 60 mm above it.
@@ -9,11 +9,13 @@
   Fixture: 50 x 50 x 80 mm holder with a 10 mm square shaft hole; stored,
   the handle rests on its top and the tip is 2 mm above the hole's floor.
 
-  Taught frames (sites): grip_point (tool: the held screwdriver's bit tip,
-  z pointing back up the screwdriver), screwdriver_fixture (where the bit tip
-  is when the screwdriver is stored, z up), screwdriver_grip (where the
-  handle is grasped when stored: the centre between the fingertips, z up),
-  screw_1, screw_2, screw_3 (hole entry centres, z up).  Body: screwdriver.
+  Taught frames (sites): grip_point (tool: where the bit tip of a held
+  screwdriver is, 185 mm from the hand, z pointing back up the screwdriver),
+  screwdriver_fixture (where the bit tip is when the screwdriver is stored,
+  z up), screwdriver_grip (where the handle is grasped when stored: the
+  centre between the fingertips, z up, 100 mm above the bit tip: grip_point
+  is there when the fingers close on the handle), screw_1, screw_2, screw_3
+  (hole entry centres, z up).  Body: screwdriver (origin at its bit tip).
 -->
 <mujoco model="screwdriving">
   <compiler angle="radian" autolimits="true"/>
@@ -25,7 +27,6 @@
     <text name="taught_frames"
           data="grip_point screwdriver_fixture screwdriver_grip screw_1 screw_2 screw_3"/>
     <text name="bodies" data="screwdriver"/>
-    <numeric name="grasp_width" data="0.012"/>
   </custom>
 
   <asset>
@@ -72,7 +73,8 @@
     <site name="screwdriver_fixture" class="scene" pos="0.4 0.3 0.01"/>
     <site name="screwdriver_grip" class="scene" pos="0.4 0.3 0.11"/>
 
-    <body name="screwdriver" pos="0.5 0 0.165" childclass="scene">
+    <!-- stored: bit tip at screwdriver_fixture, the handle resting on the fixture's top -->
+    <body name="screwdriver" pos="0.4 0.3 0.01" childclass="scene">
       <freejoint name="screwdriver"/>
       <inertial pos="0 0 0.085" mass="0.1" diaginertia="1.6e-4 1.6e-4 1e-5"/>
       <geom name="screwdriver_shaft" type="cylinder" fromto="0 0 0 0 0 0.07" size="0.003"
@@ -87,8 +89,4 @@
     </body>
   </worldbody>
 
-  <equality>
-    <weld name="grasp" body1="tool_mount" body2="screwdriver" relpose="0 0 0.185 0 1 0 0"
-          solref="0.004 1"/>
-  </equality>
 </mujoco>

@@ -1,10 +1,12 @@
 <library>
   <!-- pick_and_place (scene tabletop; DESIGN section 9): picks the part at component_1 and
-       places it at component_2. Runnable as
+       places it at component_2. The part may lie a few millimetres from where it was
+       taught: the centering grasp brings it between the fingers' centres, so it is
+       placed where it should be. Runnable as
        workbench run skills/applications/pick_and_place.xml, scene tabletop. -->
   <clone id="pick_and_place" prototype="sequence_skill">
     <meta>
-      <member id="description">Picks the part at `pick` from above, lifts it by `lift` (offsets from the grasp pose, tool frame z up), carries it above `place`, sets it down, releases it and retreats</member>
+      <member id="description">Picks the part at `pick` from above with a centering grasp (grasp_failed when the fingers close on nothing), lifts it by `lift` (offsets from the grasp pose, tool frame z up), carries it above `place`, sets it down, releases it and retreats</member>
     </meta>
     <clone id="tool" prototype="frame">grip_point</clone>
     <clone id="pick" prototype="frame">component_1</clone>
@@ -20,6 +22,11 @@
         <member id="offsets" reference_id="above"/>
       </clone>
       <clone id="grasp" prototype="grasp"/>
+      <!-- closed across the part; now along it after a quarter turn, then across again:
+           the part is centred between the fingers even if it lay a few mm off -->
+      <clone id="center" prototype="center_in_gripper">
+        <member id="tool" reference_id="tool"/>
+      </clone>
       <clone id="lift_part" prototype="relative_lin">
         <member id="tool" reference_id="tool"/>
         <member id="offsets" reference_id="lift"/>

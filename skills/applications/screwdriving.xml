@@ -1,7 +1,10 @@
 <library>
-  <!-- screwdriving (scene screwdriving; DESIGN section 9; paper, Fig. 7): a statechart
-       whose states drive one screw each with the held screwdriver, then put the
-       screwdriver back in its fixture. Runnable as
+  <!-- screwdriving (scene screwdriving; DESIGN section 9; paper, Fig. 7): the screwdriver
+       stands in its fixture. The statechart picks it (screwdriver_grip), then chooses
+       between the next screw of `screws` and putting the screwdriver back: each screw is
+       driven (approach, screwdriver on, wait until tight or screw_timeout, off, retract),
+       and once `screws` is done the screwdriver goes back into its fixture. No transition
+       leads to the pick: the screwdriver cannot be picked twice. Runnable as
        workbench run skills/applications/screwdriving.xml, scene screwdriving. -->
 
   <!-- One screw: bit tip above the screw, onto it, screwdriver on, wait until tight
@@ -49,73 +52,79 @@
     </member>
   </clone>
 
-  <!-- Put the held screwdriver back: bit tip above the fixture, down into it, release,
-       hand up. -->
-  <clone id="place_screwdriver" prototype="sequence_skill">
+  <!-- Take the screwdriver out of its fixture: grip_point is the bit tip of the held
+       screwdriver, 100 mm below where the fingers close on the handle. -->
+  <clone id="pick_screwdriver" prototype="pick">
     <meta>
-      <member id="description">Stores the held screwdriver: bit tip from `above` into `fixture`, gripper open, hand retracted by `retreat`</member>
+      <member id="description">Takes the screwdriver from its fixture: the fingers close on the handle at `target` (grip_point, the bit tip once held, at `at` from it), then the hand lifts the shaft out by `lift`; grasp_failed when there is nothing to hold</member>
     </meta>
-    <clone id="tool" prototype="frame">grip_point</clone>
-    <clone id="fixture" prototype="frame">screwdriver_fixture</clone>
-    <clone id="above" prototype="float_csv">0, 0, 0.1, 0, 0, 0</clone>
-    <clone id="retreat" prototype="float_csv">0, 0, 0.1, 0, 0, 0</clone>
-
-    <member id="skills">
-      <clone id="into_fixture" prototype="approach">
-        <member id="tool" reference_id="tool"/>
-        <member id="target" reference_id="fixture"/>
-        <member id="offsets" reference_id="above"/>
-      </clone>
-      <clone id="release" prototype="open_gripper"/>
-      <clone id="retreat_hand" prototype="relative_lin">
-        <member id="tool" reference_id="tool"/>
-        <member id="offsets" reference_id="retreat"/>
-      </clone>
-    </member>
+    <member id="tool">grip_point</member>
+    <member id="target">screwdriver_grip</member>
+    <member id="above">0, 0, 0.02, 0, 0, 0</member>
+    <member id="at">0, 0, -0.1, 0, 0, 0</member>
+    <member id="lift">0, 0, 0.1, 0, 0, 0</member>
   </clone>
 
-  <!-- The statechart (Fig. 7). The screwdriver starts held, so the initial state is the
-       first screw; screws may follow one another, and the screwdriver goes back to the
-       fixture last. `screws` documents the screws driven, in order: the statechart's
-       states and transitions realise it (a statechart cannot iterate over a list), so
-       to drive other screws, edit the states' `screw` or the transitions. -->
+  <!-- Put the held screwdriver back: bit tip from above into the fixture, release, hand up. -->
+  <clone id="place_screwdriver" prototype="place">
+    <meta>
+      <member id="description">Stores the held screwdriver: bit tip from `above` into `target` (the fixture), gripper open, hand retracted by `retreat`</member>
+    </meta>
+    <member id="tool">grip_point</member>
+    <member id="target">screwdriver_fixture</member>
+  </clone>
+
+  <!-- The statechart (Fig. 7): pick; then, each time, the choice between the next screw
+       of `screws` (the frame current_screw stands for it) and putting the screwdriver
+       back. -->
   <clone id="screwdriving" prototype="statechart_skill">
     <meta>
-      <member id="description">Drives the screws `screws` in order with the held screwdriver (one state each), then places the screwdriver back in its fixture; ends with succeeded, or with screw_timeout if a screw does not tighten</member>
+      <member id="description">Picks the screwdriver from its fixture, drives the screws `screws` in that order (each: approach, screwdriver on, wait until tight, off, retract), then puts the screwdriver back; ends with succeeded, grasp_failed if there is no screwdriver to pick, or screw_timeout if a screw does not tighten</member>
     </meta>
     <type id="screws" prototype="string_csv">
       <meta>
-        <member id="description">The screw frames driven, in order (default all three). Informative: realised by the states screw_1..screw_3 and their transitions</member>
+        <member id="description">The screw frames to drive, in that order (default all three)</member>
       </meta>
       <data>screw_1, screw_2, screw_3</data>
     </type>
-    <member id="initial">screw_1</member>
+    <member id="initial">pick</member>
+    <member id="scripts">
+      <clone id="screw_list" prototype="frame_list_script">
+        <member id="frames" reference_id="screws"/>
+        <member id="frame">current_screw</member>
+        <member id="parent" reference_id="robot.base_link"/>
+      </clone>
+    </member>
 
     <member id="skills">
-      <clone id="screw_1" prototype="drive_screw">
-        <member id="screw">screw_1</member>
+      <clone id="pick" prototype="pick_screwdriver">
         <member id="transitions">
           <clone prototype="transition">
             <member id="event">succeeded</member>
-            <member id="target">screw_2</member>
+            <member id="target">next_screw</member>
           </clone>
         </member>
       </clone>
-      <clone id="screw_2" prototype="drive_screw">
-        <member id="screw">screw_2</member>
+      <!-- the choice: the next screw, or none left -->
+      <clone id="next_screw" prototype="next_frame">
+        <member id="frame">current_screw</member>
         <member id="transitions">
           <clone prototype="transition">
-            <member id="event">succeeded</member>
-            <member id="target">screw_3</member>
+            <member id="event">next</member>
+            <member id="target">drive</member>
           </clone>
-        </member>
-      </clone>
-      <clone id="screw_3" prototype="drive_screw">
-        <member id="screw">screw_3</member>
-        <member id="transitions">
           <clone prototype="transition">
-            <member id="event">succeeded</member>
+            <member id="event">done</member>
             <member id="target">place_back</member>
+          </clone>
+        </member>
+      </clone>
+      <clone id="drive" prototype="drive_screw">
+        <member id="screw">current_screw</member>
+        <member id="transitions">
+          <clone prototype="transition">
+            <member id="event">succeeded</member>
+            <member id="target">next_screw</member>
           </clone>
         </member>
       </clone>

@@ -68,7 +68,8 @@ class RunResult:
     one line (or where the run timed out, paused or stopped). ``recording``
     holds the run's frames for `replay` and `save_html` (a
     `workbench.viz.recording.Recording`, kept by the session; None for a loop
-    run without one)."""
+    run without one). ``devices`` says what the scene's peripherals did
+    (`workbench.sim.world.World.devices`, filled in by the session)."""
 
     event: str | None
     sim_time: float
@@ -82,6 +83,7 @@ class RunResult:
     status: str = "ended"
     cause: Cause | None = None
     recording: Any = field(default=None, repr=False, compare=False)
+    devices: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     @property
     def realtime_factor(self) -> float:
@@ -112,7 +114,8 @@ class RunResult:
         also has ``cause`` (`Cause.to_json`, null for a timeout) and ``message``."""
         out: dict[str, Any] = {
             "event": self.event, "sim_time": round(self.sim_time, 6), "cycles": self.cycles,
-            "frames": self.frames, "bodies": self.bodies, "max_wrench": self.max_wrench}
+            "frames": self.frames, "bodies": self.bodies, "max_wrench": self.max_wrench,
+            "devices": self.devices}
         if self.event != "succeeded":
             out["cause"] = self.cause.to_json() if self.cause is not None else None
             out["message"] = self.message

@@ -46,6 +46,9 @@ class Peripheral(Protocol):
     and the plant (``world.truth_pose``) and set inputs with ``world.set_input``.
     An optional ``reset(world)`` is called when the peripheral is attached and
     on every reset of the world: declare inputs (False) and clear state there.
+    A device that reports what it did (``run --json``'s ``devices``) has a
+    ``name`` and a ``report()`` returning a JSON-able dictionary
+    (`workbench.sim.world.World.devices`).
     """
 
     def update(self, world: Wiring, time: float) -> None: ...
@@ -77,8 +80,12 @@ class Screwdriver:
     so a perturbed grasp or a dropped screwdriver does not tighten at the
     taught place. Give ``tool="grip_point"`` to check the taught tool frame.
 
-    `tightened` lists the targets driven since reset, in order.
+    `tightened` lists the targets driven since reset, in order, once per
+    drive (a screw driven twice is listed twice); `report` gives it as
+    ``{"driven": [...]}`` under the device name ``screwdriver``.
     """
+
+    name = "screwdriver"
 
     def __init__(self, output: str = "screwdriver_on", input: str = "screw_tight",
                  tool: str = "screwdriver",
@@ -101,6 +108,10 @@ class Screwdriver:
         world.set_input(self.input, False)
         self.tightened = []
         self._clear()
+
+    def report(self) -> dict[str, list[str]]:
+        """``{"driven": [...]}``: the screws tightened since reset, in order."""
+        return {"driven": list(self.tightened)}
 
     def at_target(self, world: Wiring) -> str | None:
         """The target the tool tip is within tolerance of, or None."""
@@ -137,9 +148,8 @@ class Screwdriver:
             self._target, self._since = target, time
             return
         if time - self._since >= self.tighten_time - _EPS:
-            world.set_input(self.input, True)
-            if target not in self.tightened:
-                self.tightened.append(target)
+            world.set_input(self.input, True)   # stays up until the output goes off
+            self.tightened.append(target)
 
 
 class DelayedInput:

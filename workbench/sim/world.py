@@ -5,7 +5,7 @@ it: physics stepping, the gripper and its grasp welds (`workbench.sim.gripper`),
 pushes on bodies, the digital IO wiring seen from the devices' side, the
 scripted peripherals (`workbench.sim.peripherals`), realtime pacing and the
 ground truth for reports (`truth_pose`, `truth_frames`, `truth_bodies`,
-`true_wrench`, `max_wrench`). A driver (`workbench.robot.mujoco_driver`)
+`true_wrench`, `max_wrench`, `devices`). A driver (`workbench.robot.mujoco_driver`)
 gives the controller what a real robot would, through `RobotInterface`; the
 controller never reads the world.
 
@@ -26,8 +26,14 @@ Wrench. The F/T sensor (``robot.sensor.force|torque``) reads in the sensor
 site's frame, MuJoCo's sign (a hanging tool reads +m·g along world up;
 gravity compensation does not remove it). MuJoCo computes sensors inside a
 step, before integrating, so the reading is one physics step (≤ 2 ms) older
-than ``q``. `true_wrench` is that reading; ``max_wrench`` tracks its peak
-magnitudes at every physics step.
+than ``q``. `true_wrench` is that reading. ``max_wrench`` tracks, at every
+physics step, the peak magnitudes of the *tared* reading (DESIGN §11: what
+the part feels, the tool's weight left out): the reading less the one at
+`reset` (the robot still at home), as the control loop tares the sensor
+at the start of a run (`workbench.coordination.cycle.Cycle.wrench`).
+
+Devices. `devices` reports what the peripherals did, for ``run --json``
+(`workbench.sim.peripherals.Peripheral`: a ``name`` and a ``report()``).
 
 Order within `step`: pushes applied, physics, scheduled inputs, a pending
 automatic grasp, peripherals (`Peripheral.update`), pacing.
@@ -179,10 +185,10 @@ class World:
         self._cycles = 0
         self._max_force = 0.0
         self._max_torque = 0.0
+        self._tare = self.data.sensordata[self._wsl].tolist()   # at home: the tool's weight
         self.gripper.reset()
         self._anchor: tuple[float, float] | None = None
         self.overruns = 0
-        self._track_peak()
         for p in self.peripherals:
             self._reset_peripheral(p)
 
@@ -321,6 +327,8 @@ class World:
         s = self.data.sensordata
         fx, fy, fz = s[self._f_adr:self._f_adr + 3].tolist()
         tx, ty, tz = s[self._t_adr:self._t_adr + 3].tolist()
+        bx, by, bz, cx, cy, cz = self._tare
+        fx, fy, fz, tx, ty, tz = fx - bx, fy - by, fz - bz, tx - cx, ty - cy, tz - cz
         f2 = fx * fx + fy * fy + fz * fz
         t2 = tx * tx + ty * ty + tz * tz
         if f2 > self._max_force * self._max_force:
@@ -334,9 +342,20 @@ class World:
 
     @property
     def max_wrench(self) -> dict[str, float]:
-        """Peak noise-free |force| (N) and |torque| (Nm) at the sensor since reset,
-        over every physics step."""
+        """Peak noise-free |force| (N) and |torque| (Nm) of the tared sensor reading
+        (less the reading at reset) since reset, over every physics step."""
         return {"force": self._max_force, "torque": self._max_torque}
+
+    def devices(self) -> dict[str, dict[str, object]]:
+        """What the peripherals did since reset, by device name: each one's
+        ``report()`` (``{"screwdriver": {"driven": ["screw_1", ...]}}``); devices
+        without a ``name`` and ``report`` are left out."""
+        out: dict[str, dict[str, object]] = {}
+        for p in self.peripherals:
+            name, report = getattr(p, "name", None), getattr(p, "report", None)
+            if name and callable(report):
+                out[str(name)] = report()
+        return out
 
     def truth_pose(self, name: str) -> Pose:
         """World pose of site or body `name` (sites first)."""
