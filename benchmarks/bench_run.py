@@ -122,7 +122,9 @@ def one_run(session: wb.Session) -> tuple[Any, Any, SideTimer, SideTimer]:
 
 def cycle_percentiles(lib: wb.Library, rate: float, q: float = 99.9) -> dict[str, float]:
     """Percentile `q` (µs) of a cycle at `rate`: compute (thread CPU time, physics left
-    out), by the wall clock (physics left out), and compute with the physics."""
+    out), by the wall clock (physics left out), and compute with the physics. The run
+    is `ControlLoop.run`'s, the session's observers included (its recorder); an observer
+    of its own, called last after each cycle, reads the clocks."""
     session = wb.Session(lib, scene="tabletop", rate=rate)
     session.start("shuttle")
     runner = session.runner
@@ -138,16 +140,21 @@ def cycle_percentiles(lib: wb.Library, rate: float, q: float = 99.9) -> dict[str
         wait()
         physics[0], physics[1] = cpu_clock() - c0, wall_clock() - w0
 
+    compute: list[float] = []
+    wall: list[float] = []
+    with_physics: list[float] = []
+    last = [cpu_clock(), wall_clock()]
+
+    def observe(_runner: Any) -> None:
+        c, w = cpu_clock(), wall_clock()
+        compute.append(c - last[0] - physics[0])
+        wall.append(w - last[1] - physics[1])
+        with_physics.append(c - last[0])
+        last[0], last[1] = cpu_clock(), wall_clock()  # the observer's own time left out
+
     robot.wait_cycle = timed_wait  # type: ignore[method-assign]
-    compute, wall, with_physics = [], [], []
-    limit = runner.time + 60.0
-    while not runner.done and runner.time < limit - 1e-9:   # run()'s loop, each cycle timed
-        c0, w0 = cpu_clock(), wall_clock()
-        runner.step()
-        c1, w1 = cpu_clock(), wall_clock()
-        compute.append(c1 - c0 - physics[0])
-        wall.append(w1 - w0 - physics[1])
-        with_physics.append(c1 - c0)
+    runner.observers.append(observe)  # last: after the session's recorder
+    runner.run(timeout=60.0)
     del robot.wait_cycle
     assert runner.event == "succeeded", runner.event
     return {name: float(np.percentile(np.array(samples) * 1e6, q))

@@ -46,8 +46,10 @@ robot's ``world``) when the robot has one.
 
 from __future__ import annotations
 
+import gc
 import time as _time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -369,11 +371,12 @@ class ControlLoop:
             self.start()
         limit = self.time + timeout
         self.paused = False
-        while not self.done and self.time < limit - 1e-9:
-            self.step()
-            if until is not None and until(self):
-                self.paused = not self.done
-                break
+        with _collector_frozen():
+            while not self.done and self.time < limit - 1e-9:
+                self.step()
+                if until is not None and until(self):
+                    self.paused = not self.done
+                    break
         return self.result()
 
     def result(self) -> RunResult:
@@ -400,6 +403,22 @@ class ControlLoop:
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
                          bodies, max_wrench, message, status,
                          self.cause if status == "ended" else None)
+
+
+@contextmanager
+def _collector_frozen() -> Iterator[None]:
+    """The objects made before the run (the library, the models) out of the garbage
+    collector's sight while it runs: its full collections then scan only what the run
+    made (a full pass over a loaded library stops a cycle for ~40 ms). Left as it is
+    when something else froze objects already (``gc.freeze`` is process-wide)."""
+    if gc.get_freeze_count():
+        yield
+        return
+    gc.freeze()
+    try:
+        yield
+    finally:
+        gc.unfreeze()
 
 
 def _task_key(skill: Skill, task: Any) -> str:
