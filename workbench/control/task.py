@@ -173,6 +173,10 @@ class Task(mink.Task):
             n = self._angles.stop - self._angles.start
             self._wrapped = self.error[self._angles]
             self._pi, self._two_pi = np.full(n, np.pi), np.full(n, 2.0 * np.pi)
+        self._force: tuple[np.ndarray, np.ndarray, slice] | None = None  # consecutive
+        rows, components = contiguous(self._force_rows), contiguous(self._force_components)
+        if force_rows and isinstance(rows, slice) and isinstance(components, slice):
+            self._force = (self.error[rows], self.desired[rows], components)
         self._calls = [(controller.velocity, self.error[rows], self.velocity[rows])
                        for rows, controller in self._groups if isinstance(rows, slice)]
         self._scattered = [(rows, controller) for rows, controller in self._groups
@@ -225,8 +229,12 @@ class Task(mink.Task):
             if wrench is None:
                 raise WorkbenchError(f"task '{self.name}' is force controlled and needs the "
                                      "wrench at the feature frame", self.where)
-            error[self._force_rows] = (self.desired[self._force_rows]
-                                       - wrench[self._force_components])
+            force = self._force
+            if force is not None:  # views: desired - measured into the error's rows
+                np.subtract(force[1], wrench[force[2]], out=force[0])
+            else:
+                error[self._force_rows] = (self.desired[self._force_rows]
+                                           - wrench[self._force_components])
         for controller_velocity, group_error, out in self._calls:
             controller_velocity(group_error, dt, out)  # views into error and velocity
         velocity = self.velocity

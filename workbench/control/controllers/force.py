@@ -68,11 +68,14 @@ class ForceController(Controller):
         self.max_velocity = self.arguments["max_velocity"]
 
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
-        np.abs(error, out=out)
-        out -= self.deadband
-        np.maximum(out, 0.0, out=out)
-        out *= np.sign(error)
-        out *= self.gain
+        if self.deadband == 0.0:  # sign(e) * max(|e| - 0, 0) is e itself, exactly
+            np.multiply(error, self.gain, out=out)
+        else:
+            np.abs(error, out=out)
+            out -= self.deadband
+            np.maximum(out, 0.0, out=out)
+            out *= np.sign(error)
+            out *= self.gain
         np.maximum(out, -self.max_velocity, out=out)  # np.clip, without its wrapper
         np.minimum(out, self.max_velocity, out=out)
 
