@@ -67,8 +67,12 @@ def test_peg_in_hole_puts_the_peg_20mm_deep_into_the_real_hole_under_30N(
     assert rel.translation[2] > -0.029                    # by the insertion, not the bottom
     assert np.linalg.norm(rel.translation[:2]) < 0.0005   # and inside the hole
     assert result.max_wrench["force"] < 30                # tared: what the peg felt
-    # the depth monitor of the insertion ended it
-    assert result.trace.events[-1][1].endswith("insert.skills.deep")
+    # where it was taught the peg entered without touching: no search, straight in,
+    # and the depth monitor of the insertion ended it
+    events = [(p, e) for _t, p, e in result.trace.events]
+    assert ("peg_in_hole.skills.touch.skills.guard", "entered") in events
+    assert not any(".search." in p for p, _e in events)
+    assert events[-1] == ("peg_in_hole.skills.insert.skills.deep", "succeeded")
 
 
 # ------------------------------------------------------------------ top-hat rail
@@ -101,6 +105,17 @@ def test_top_hat_rail_latches_the_block_and_it_stays_when_released(lib: wb.Libra
     held = rail.inverse() * pin.SE3(np.eye(3), s.robot.truth_pose("block")[0])
     assert held.translation[2] == pytest.approx(0.0075, abs=0.001)
     assert abs(held.translation[1]) < 0.0015               # within the latch's play
+
+
+def test_a_press_too_weak_to_open_the_jaws_ends_press_failed(lib: wb.Library) -> None:
+    s = Session(lib, scene="top_hat_rail")
+    result = s.run("top_hat_rail", timeout=30,
+                   overrides={"top_hat_rail.press_force": "0, -8"})   # it takes 10-15 N
+    assert result.event == "press_failed", result.message
+    assert result.cause is not None and result.cause.component == "stuck"
+    rel = relative(result, "rail", "block")
+    assert rel.translation[2] > 0.0095                     # resting on the lips, not latched
+    assert s.robot.held == "block"                         # and not let go
 
 
 # ------------------------------------------------------------------ screwdriving

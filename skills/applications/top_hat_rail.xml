@@ -10,7 +10,7 @@
        workbench run skills/applications/top_hat_rail.xml, scene top_hat_rail. -->
   <clone id="top_hat_rail" prototype="sequence_skill">
     <meta>
-      <member id="description">Clips the held block onto the rail at `clip` (offsets in the rail frame: x along the rail): down onto the rail until the force along its normal exceeds `contact_force` (N), then slides it along the rail at `slide_velocity` (m/s) pressing with `press_force` (N, across and along the normal) until it latches (settled `latch_travel` m below where it met the rail); press_failed if it settles higher, or if the force along the rail exceeds `max_force` (N); then releases it and retreats by `retreat` (offsets from the release pose)</member>
+      <member id="description">Clips the held block onto the rail at `clip` (offsets in the rail frame: x along the rail): down onto the rail until the force along its normal exceeds `contact_force` (N), then slides it along the rail at `slide_velocity` (m/s) pressing with `press_force` (N, across and along the normal) until it latches (settled `latch_travel` m below where it met the rail; latched is checked first); press_failed if it stops sinking sooner, or if the force along the rail exceeds `max_force` (N); then releases it and retreats by `retreat` (offsets from the release pose)</member>
     </meta>
     <clone id="tool" prototype="frame">grip_point</clone>
     <clone id="target" prototype="frame">rail</clone>
@@ -21,7 +21,7 @@
       <data>0.005</data>
     </type>
     <type id="press_force" prototype="float_csv">
-      <meta><member id="description">Force across the rail (y) and along its normal (z) while sliding (N): pushing the jaws over the lips takes about 40 N</member></meta>
+      <meta><member id="description">Force across the rail (y) and along its normal (z) while sliding (N): the jaws give at 10-15 N</member></meta>
       <data>0, -50</data>
     </type>
     <type id="latch_travel" prototype="float">
@@ -88,7 +88,6 @@
                 <member id="coordinate">z</member>
                 <member id="distance">0.0001</member>
                 <member id="duration">0.5</member>
-                <member id="max_travel" reference_id="latch_travel"/>
                 <member id="event">press_failed</member>
               </clone>
             </member>

@@ -46,7 +46,7 @@
 
   <type id="stall_monitor" prototype="monitor">
     <meta>
-      <member id="description">Raises its event once the feature coordinate `coordinate` has changed by less than `distance` (m) over the last `duration` s, if it has by then travelled between `min_travel` and `max_travel` (m, magnitudes; undefined: no bound) from where it was when the skill started</member>
+      <member id="description">Raises its event once the feature coordinate `coordinate` has changed by less than `distance` (m) over the last `duration` s, if it has by then travelled at least `min_travel` (m; undefined: any travel) from where it was when the skill started</member>
       <member id="implementation">
         <clone prototype="python">
           <member id="module">workbench.components.monitors.stall</member>
@@ -65,7 +65,6 @@
         <data>0.3</data>
       </type>
       <clone id="min_travel" prototype="float"/>
-      <clone id="max_travel" prototype="float"/>
       <member id="event">stalled</member>
     </data>
   </type>

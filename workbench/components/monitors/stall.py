@@ -26,12 +26,11 @@ class StallMonitor(Monitor):
     """Raises its event once feature coordinate `coordinate` of the skill has
     changed by less than `distance` over the last `duration` seconds (it has
     stopped; never before the skill ran that long) -- and only if, by then, it
-    has travelled at least `min_travel` and at most `max_travel` from its value
-    at the skill's start (magnitudes; undefined: no bound).
+    has travelled at least `min_travel` from its value at the skill's start
+    (a magnitude; undefined: any travel).
 
-    So one stop can mean two things: a peg that stopped short of the depth is
-    ``jammed`` (`max_travel`), a block that stopped after sinking onto the rail
-    is latched (`min_travel`).
+    So a stop can mean more than one thing: a block that stopped after sinking
+    onto the rail is latched (`min_travel`), one that stopped sooner is not.
     """
 
     @classmethod
@@ -48,19 +47,14 @@ class StallMonitor(Monitor):
                 raise ValueError(f"{name} is undefined")
         if float(arguments["duration"]) <= 0:
             raise ValueError("duration must be > 0 s")
-        low, high = arguments.get("min_travel"), arguments.get("max_travel")
-        if low is not None and high is not None and float(low) > float(high):
-            raise ValueError("min_travel must not exceed max_travel")
         return arguments
 
     def __init__(self, coordinate: str, distance: float, duration: float,
-                 min_travel: float | None = None, max_travel: float | None = None,
-                 event: str | None = None) -> None:
+                 min_travel: float | None = None, event: str | None = None) -> None:
         super().__init__(event)
         self.coordinate = coordinate
         self.distance, self.duration = float(distance), float(duration)
         self.min_travel = None if min_travel is None else float(min_travel)
-        self.max_travel = None if max_travel is None else float(max_travel)
         self._index = -1
         self._history: deque[tuple[float, float]] = deque()
         self._start = 0.0
@@ -91,9 +85,6 @@ class StallMonitor(Monitor):
         then, old = history[0]
         if then > horizon or abs(value - old) >= self.distance:
             return None
-        travel = abs(value - self._start)
-        if self.min_travel is not None and travel < self.min_travel:
-            return None
-        if self.max_travel is not None and travel > self.max_travel:
+        if self.min_travel is not None and abs(value - self._start) < self.min_travel:
             return None
         return self.event
