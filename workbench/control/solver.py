@@ -131,7 +131,7 @@ class PrioritySolver:
             ``(qdot, ok, status, reports)``: status is DAQP's exit flag (of the
             first failing solve, for the sequential method).
         """
-        rows = tuple(j.shape[0] for j in jacobians)
+        rows = tuple([j.shape[0] for j in jacobians])
         if rows != self.rows:
             self.rows = rows
         self.stacked = None
@@ -158,11 +158,11 @@ class PrioritySolver:
                       ) -> tuple[np.ndarray, int]:
         self._prepare(rows)
         A = np.concatenate(jacobians)
-        v = np.concatenate(velocities)
+        bu = np.concatenate((upper, *velocities))
+        v = bu[self.n:]  # the levels' velocities, stacked (a view)
         if not (_finite(A) and _finite(v)):
             return np.zeros(self.n), -100
         self.stacked = (A, v)
-        bu = np.concatenate((upper, v))
         bl = np.concatenate((lower, v))
         # one DAQP workspace per structure, its data updated each cycle: daqp.solve's
         # setup and teardown cost ~3 us a call. The zero `sense` starts every solve
