@@ -181,8 +181,7 @@ class Task(mink.Task):
                        for rows, controller in self._groups if isinstance(rows, slice)]
         self._scattered = [(rows, controller) for rows, controller in self._groups
                            if not isinstance(rows, slice)]
-        self.errors: dict[str, float] = dict.fromkeys(coordinates, 0.0)
-        """``{coordinate: desired - actual}`` at the last update (see module doc)."""
+        self._errors: dict[str, float] | None = dict.fromkeys(coordinates, 0.0)
         self.dt = 0.0
         self._nv = nv
         if dofs is None and hasattr(loop, "tree"):
@@ -244,7 +243,17 @@ class Task(mink.Task):
             velocity[rows] = out
         self.jacobian = state.jacobian[index]
         self.dt = dt
-        self.errors = dict(zip(self.coordinates, error.tolist(), strict=True))
+        self._errors = None  # made from `error` when read
+
+    @property
+    def errors(self) -> dict[str, float]:
+        """``{coordinate: desired - actual}`` at the last update (see module doc); made
+        when first read after it (a stack driven without monitors never reads it)."""
+        errors = self._errors
+        if errors is None:
+            errors = self._errors = dict(zip(self.coordinates, self.error.tolist(),
+                                             strict=True))
+        return errors
 
     # -- mink.Task ---------------------------------------------------------------
 
