@@ -141,8 +141,20 @@
     <meta>
       <member id="description">Moves the tool outward along a spiral in the x-y plane of its start pose (`pitch` m between turns, at `speed` m/s); no stop condition of its own</member>
     </meta>
-    <clone id="pitch" prototype="float">0.0004</clone>
-    <clone id="speed" prototype="float">0.005</clone>
+    <type id="pitch" prototype="float">
+      <meta>
+        <member id="description">Distance between the spiral's turns (m)</member>
+        <member id="restrictions"><member id="min">0</member></member>
+      </meta>
+      <data>0.0004</data>
+    </type>
+    <type id="speed" prototype="float">
+      <meta>
+        <member id="description">Speed along the spiral (m/s)</member>
+        <member id="restrictions"><member id="min">0</member></member>
+      </meta>
+      <data>0.005</data>
+    </type>
     <member id="tasks">
       <clone id="spiral_task" prototype="task">
         <member id="coordinates">x, y</member>
@@ -161,7 +173,7 @@
   </clone>
 
   <!-- Fig. 6's composition for a search: a spiral on the contact surface under a
-       pressing force, tilt free, until the part drops in. -->
+       pressing force, the rest held, until the part drops in. -->
   <clone id="spiral_search" prototype="concurrency_skill">
     <meta>
       <member id="description">Searches for a hole from where the tool rests on the surface: a spiral in the surface plane while pressing with `force` along -z of `target`, the tilt held (a tilted part catches on the hole's edge); succeeded once the tool's z relative to where the search started is below `drop_z` (m: it sank), hole_not_found once it has searched `radius` m away</member>
@@ -217,7 +229,13 @@
       </meta>
       <data>0.005</data>
     </type>
-    <clone id="not_found" prototype="string">hole_not_found</clone>
+    <type id="not_found" prototype="string">
+      <meta>
+        <member id="description">The event when the search gave up</member>
+        <member id="visibility">expert</member>
+      </meta>
+      <data>hole_not_found</data>
+    </type>
 
     <member id="skills">
       <clone id="spiral" prototype="spiral_motion">
@@ -521,8 +539,20 @@
         <member id="visibility">required</member>
       </meta>
     </type>
-    <clone id="event" prototype="string">next</clone>
-    <clone id="done_event" prototype="string">done</clone>
+    <type id="event" prototype="string">
+      <meta>
+        <member id="description">The event when the frame stands for a next frame</member>
+        <member id="visibility">expert</member>
+      </meta>
+      <data>next</data>
+    </type>
+    <type id="done_event" prototype="string">
+      <meta>
+        <member id="description">The event once the list is done</member>
+        <member id="visibility">expert</member>
+      </meta>
+      <data>done</data>
+    </type>
     <member id="scripts">
       <clone id="advance" prototype="next_frame_script">
         <member id="frame" reference_id="frame"/>
