@@ -120,7 +120,13 @@ class Child:
             self.lines.put((name, line.rstrip("\n")))
 
     def wait_for(self, pattern: str, timeout: float = WAIT_S) -> tuple[str, re.Match[str]]:
-        """The first line (from either stream) matching `pattern`: (stream, match)."""
+        """The first line (from either stream) matching `pattern`: (stream, match).
+        Lines read while waiting for an earlier pattern count too: the two streams
+        arrive through two threads, in either order."""
+        for name, line in self.seen:
+            found = re.search(pattern, line)
+            if found:
+                return name, found
         end = time.monotonic() + timeout
         while True:
             left = end - time.monotonic()
