@@ -23,8 +23,11 @@ VelocityLimit, no acceleration limit; solver daqp).
 Each cycle is timed by the thread's CPU clock (its compute: what the cycle
 costs, whatever else runs on the machine) and by the wall clock (which also
 counts the time other processes hold the CPU: on this shared 2-core machine
-its p99 is the scheduler's, milliseconds). Goals: ``ratio_vs_mink`` ≤ 0.8,
-``cycle_p99_us`` ≤ 2.5 × ``cycle_median_us``.
+its p99 is the scheduler's, milliseconds). A cycle during which the scheduler
+switched the thread out (getrusage's context switches) starts with caches
+another process filled: the p99 of the others is printed too
+(``cycle_p99_quiet_us``). Goals: ``ratio_vs_mink`` ≤ 0.8, ``cycle_p99_us`` ≤
+2.5 × ``cycle_median_us``.
 
 Prints human-readable figures, then as its last line one JSON object with
 ``cycle_median_us``, ``cycle_p99_us``, ``ratio_vs_mink`` (CPU time: median of
@@ -37,6 +40,7 @@ from __future__ import annotations
 
 import json
 import os
+import resource
 import tempfile
 import time
 from pathlib import Path
@@ -125,15 +129,26 @@ def percentiles(samples: list[float]) -> tuple[float, float]:
     return float(np.median(a)), float(np.percentile(a, 99))
 
 
+def _switches() -> int:
+    """The thread's context switches so far (voluntary and not)."""
+    usage = resource.getrusage(resource.RUSAGE_THREAD)
+    return usage.ru_nvcsw + usage.ru_nivcsw
+
+
 class Clocks:
-    """Per-sample CPU (thread) and wall seconds of what runs between `start` and `stop`."""
+    """Per-sample CPU (thread) and wall seconds of what runs between `start` and `stop`,
+    and whether the scheduler switched the thread out meanwhile (its caches are then
+    another process's: such a cycle's CPU time says more about the machine)."""
 
     def __init__(self) -> None:
         self.cpu: list[float] = []
         self.wall: list[float] = []
+        self.switched: list[bool] = []
         self._t = (0.0, 0.0)
+        self._s = 0
 
     def start(self) -> None:
+        self._s = _switches()
         self._t = (time.thread_time(), time.perf_counter())
 
     def stop(self, keep: bool) -> None:
@@ -141,6 +156,11 @@ class Clocks:
         if keep:
             self.cpu.append(cpu - self._t[0])
             self.wall.append(wall - self._t[1])
+            self.switched.append(_switches() != self._s)
+
+    def quiet(self) -> list[float]:
+        """The CPU times of the samples the scheduler did not interrupt."""
+        return [c for c, s in zip(self.cpu, self.switched, strict=True) if not s]
 
 
 def main() -> None:
@@ -186,6 +206,8 @@ def main() -> None:
     eager_med, eager_p99 = percentiles(ours["eager"].cpu)
     mink_med, mink_p99 = percentiles(mink_times.cpu)
     wall_med, wall_p99 = percentiles(ours["hierarchical"].wall)
+    quiet = ours["hierarchical"].quiet()
+    quiet_med, quiet_p99 = percentiles(quiet)
     mink_wall_med, mink_wall_p99 = percentiles(mink_times.wall)
     print(f"control cycle, panda, 3 levels (force z, velocity x, hold 6), acceleration-limited, "
           f"{CYCLES} cycles; CPU time (the wall clock's in brackets)")
@@ -199,6 +221,8 @@ def main() -> None:
     print(f"  ratio full cycle / mink solve_ik: {hier_med / mink_med:.2f} "
           f"[{wall_med / mink_wall_med:.2f}]; p99 / median {hier_p99 / hier_med:.2f} "
           f"[{wall_p99 / wall_med:.2f}]")
+    print(f"  cycles not switched out by the scheduler ({len(quiet)} of {CYCLES}): median "
+          f"{quiet_med:.1f} us, p99 {quiet_p99:.1f} us ({quiet_p99 / quiet_med:.2f}x)")
     print(f"  failed solves (hierarchical): {failures} {statuses}, mink: {mink_failures}; "
           f"sacrificed levels: {sacrificed / CYCLES:.2f} per cycle")
     print(f"  load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
@@ -206,6 +230,8 @@ def main() -> None:
                       "ratio_vs_mink": round(hier_med / mink_med, 3),
                       "cycle_median_wall_us": round(wall_med, 1),
                       "cycle_p99_wall_us": round(wall_p99, 1),
+                      "cycle_p99_quiet_us": round(quiet_p99, 1),
+                      "quiet_cycles": len(quiet),
                       "ratio_vs_mink_wall": round(wall_med / mink_wall_med, 3),
                       "sequential_median_us": round(seq_med, 1),
                       "eager_report_median_us": round(eager_med, 1),
