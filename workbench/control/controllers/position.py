@@ -30,12 +30,21 @@ class PositionController(Controller):
         self.arguments = self.check(gain=gain, max_velocity=max_velocity)
         self.gain = self.arguments["gain"]
         self.max_velocity = self.arguments["max_velocity"]
+        self._operands: tuple[Any, ...] = (None,)
 
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
-        np.multiply(error, self.gain, out=out)
+        # gain and bounds as arrays (a ufunc converts a scalar operand every call), made
+        # again when the gain, the bound or the size changes
+        key = (self.gain, self.max_velocity, out.shape)
+        operands = self._operands
+        if operands[0] != key:
+            operands = self._operands = (key, np.full(out.shape, self.gain),
+                                         np.full(out.shape, -self.max_velocity),
+                                         np.full(out.shape, self.max_velocity))
+        np.multiply(error, operands[1], out=out)
         # np.clip's Python wrapper costs ~4x these two ufuncs (the same values)
-        np.maximum(out, -self.max_velocity, out=out)
-        np.minimum(out, self.max_velocity, out=out)
+        np.maximum(out, operands[2], out=out)
+        np.minimum(out, operands[3], out=out)
 
     def __repr__(self) -> str:
         return f"PositionController(gain={self.gain}, max_velocity={self.max_velocity})"
