@@ -145,7 +145,9 @@ class Stack:
         self._rows = (self._distance[0], self._distance[1])
         self._gap = np.zeros(n)
         self._ones = np.ones((2, n))
-        self._cached: tuple[Any, ...] = (None, None, None)
+        self._cached: tuple[Any, ...] = (None, None, None)  # what the constants are for
+        self._constants_now: tuple[np.ndarray, ...] = ()
+        self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
         self._names: list[tuple[str, ...]] = []
         self.bounds = (self._bounds[0], self._bounds[1])
         """The q̇ bounds of the last solve (lower, upper)."""
@@ -246,8 +248,9 @@ class Stack:
             minus = np.stack((-step, -step))
             half = np.stack((step * (dt * 0.5),) * 2)
             limit = np.stack((-v, -v))
-            self._cached = cached = (dt, a, v, step, step_pm, minus, half, limit)
-        return cached[3:]
+            self._cached = (dt, a, v)
+            self._constants_now = (step, step_pm, minus, half, limit)
+        return self._constants_now
 
     def _braking_bounds_outside(self, q: np.ndarray, step: np.ndarray, dt: float) -> None:
         """`_braking_bounds` at the commanded position `q`, past a limit."""
@@ -331,7 +334,8 @@ class Stack:
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
         self.previous[:] = qdot if ok else 0.0
         if self.commanded is not None:
-            self.commanded += self.previous * dt
+            np.multiply(self.previous, dt, out=self._moved)
+            self.commanded += self._moved
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
         # "lazy": keep this cycle's rows (the tasks' change) for a report computed when read
