@@ -279,6 +279,20 @@ def test_due_says_when_a_snapshot_would_be_sent_at_once(viewer):
     finally:
         publisher.close()
 
+def test_frames_that_cost_more_are_spaced_so_the_viewer_keeps_to_its_budget(viewer):
+    publisher = Publisher(viewer.server.zmq_url)  # 30 a second when frames are cheap
+    try:
+        publisher.spend(0.002)  # a frame whose drawing took 2 ms: 1 % allows one per 0.2 s
+        publisher.submit({"box": np.eye(4)})
+        assert publisher.flush()
+        time.sleep(0.1)
+        assert not publisher.due()  # a 30 Hz period is long past, the budget's is not
+        time.sleep(0.2)
+        assert publisher.due()
+    finally:
+        publisher.close()
+
+
 def test_a_snapshot_is_the_publishers_once_handed_over(viewer):
     publisher = viewer.publisher
     publisher.submit({"box": np.eye(4)})  # sent now: the next one waits for its frame

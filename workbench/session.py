@@ -134,7 +134,8 @@ class Session:
         try:
             viewer.attach(self._frame_names)
             live = LiveView(viewer, world.model, world.data, self.tree, world.frames,
-                            self.robot.description.sensor_site)
+                            self.robot.description.sensor_site,
+                            paced=lambda: world.realtime)
             live.show()
             live.publish(self.runner)
             live.flush()

@@ -15,8 +15,9 @@ as it would without a viewer.
 
 from __future__ import annotations
 
+import time
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import mujoco
@@ -25,7 +26,7 @@ from ..errors import WorkbenchError
 from ..kinematics import FrameTree
 from .drawing import Drawing, select_frames
 from .overlay import capture
-from .publisher import send_batch
+from .publisher import BUDGET, send_batch
 from .viewer import Viewer
 
 
@@ -33,7 +34,8 @@ class LiveView:
     """The plant (`model`, `data`) and the loops running on `tree`, in `viewer`."""
 
     def __init__(self, viewer: Viewer, model: mujoco.MjModel, data: mujoco.MjData,
-                 tree: FrameTree, taught: Sequence[str], sensor: str | None) -> None:
+                 tree: FrameTree, taught: Sequence[str], sensor: str | None,
+                 paced: Callable[[], bool] = lambda: False) -> None:
         self.viewer = viewer
         self.data = data
         self.tree = tree
@@ -42,6 +44,8 @@ class LiveView:
         self.drawing = Drawing(model, taught)
         self.stopped = False
         self._publisher = viewer.publisher
+        # flat out, frames keep to the publisher's budget; paced to real time, 30 a second
+        self._paced = paced
         self._due = self._publisher.due
 
     def show(self) -> None:
@@ -65,22 +69,27 @@ class LiveView:
             self.publish(loop)
 
     def publish(self, loop: Any = None) -> None:
-        """Hand the current state (of `loop`, or idle) to the publisher."""
+        """Hand the current state (of `loop`, or idle) to the publisher (and what
+        making it cost on this thread, `Publisher.spend`)."""
         if self.stopped:
             return
+        cpu = time.thread_time()
         if self.viewer.server.owner is not self.drawing:  # another session drew since
             return
         root = wrench = None
-        time = 0.0
+        at = 0.0
         if loop is not None and loop.cycle is not None:
-            root, time, wrench = loop.root, loop.time, loop.cycle.wrench
+            root, at, wrench = loop.root, loop.time, loop.cycle.wrench
         setting = self.viewer.frames
         extra = () if isinstance(setting, str) else setting
-        overlay = capture(self.tree, root, time=time, taught=self.taught, wrench=wrench,
+        overlay = capture(self.tree, root, time=at, taught=self.taught, wrench=wrench,
                           sensor=self.sensor, extra=extra)
         shown = select_frames(setting, overlay, self.taught)
         update = self.drawing.update(self.drawing.body_transforms(self.data), overlay, shown)
         try:
+            # (set each frame: the viewer may be another session's too)
+            self._publisher.budget = None if self._paced() else BUDGET
+            self._publisher.spend(time.thread_time() - cpu)
             self._publisher.submit(*update)
         except WorkbenchError:
             self._stop()

@@ -5,7 +5,8 @@ control cycle. The loop instead hands a snapshot (path → 4×4 transform, and
 ``(path, property) → value`` settings) to `Publisher.submit`, which merges it
 into the pending one under a lock and returns. A background thread sends
 what is pending as one ``batch`` message (one round trip) at most `rate`
-times per wall second; a path's latest value wins, so a slow viewer drops
+times per wall second (fewer when frames are costly and the run goes flat
+out: `BUDGET`); a path's latest value wins, so a slow viewer drops
 intermediate frames, never the last one. `due()` tells the loop when a
 snapshot would be sent soon, so it builds one only then.
 
@@ -30,6 +31,7 @@ from __future__ import annotations
 
 import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from functools import lru_cache
 from typing import Any
@@ -42,6 +44,13 @@ from ..caller import caller_place
 from ..errors import WorkbenchError
 
 RATE_HZ = 30.0
+# The share of the wall clock a viewer's frames may cost a run going flat out (their
+# drawing on the loop's thread and their sending here, in CPU seconds; the rest of
+# what a frame costs, the threads' turns at the interpreter, about as much again):
+# frames are spaced so that it holds (`Publisher.spend`). A run paced to real time
+# waits most of each cycle anyway: it has no budget (`Publisher.budget` None).
+BUDGET = 0.01
+MIN_RATE_HZ = 4.0  # however slow the frames, the view keeps moving
 _REQUEST_TIMEOUT_MS = 20_000
 
 
@@ -167,6 +176,10 @@ class Publisher:
         # a zmq address to send batches to, or the in-process server's `deliver`
         self._target = target
         self._period = 1.0 / rate
+        self._cost = 0.0  # CPU seconds the current frame has cost so far
+        self._costs: deque[float] = deque(maxlen=9)  # what the last frames cost
+        self.budget: float | None = BUDGET
+        """The share of the wall clock frames may cost (None: `rate` frames a second)."""
         self._cond = threading.Condition()
         self._transforms: dict[str, np.ndarray] = {}
         self._properties: dict[tuple[str, str], Any] = {}
@@ -194,6 +207,12 @@ class Publisher:
         pending, the last frame a period ago): build one only then."""
         return (not self._transforms and not self._properties and not self._objects
                 and time.monotonic() >= self._next)
+
+    def spend(self, seconds: float) -> None:
+        """Count `seconds` of CPU spent on the current frame outside this thread
+        (its drawing, on the loop's thread): the next frame waits long enough that
+        frames cost at most `BUDGET` of the wall clock."""
+        self._cost += seconds
 
     def _pending(self) -> bool:
         return bool(self._transforms or self._properties or self._objects)
@@ -275,7 +294,8 @@ class Publisher:
                     properties, self._properties = self._properties, {}
                     objects, self._objects = self._objects, {}
                     self._busy = True
-                    self._next = time.monotonic() + self._period
+                    start, drawn, self._cost = time.monotonic(), self._cost, 0.0
+                cpu = time.thread_time()
                 frames: list[bytes] = []
                 for path, obj in objects.items():
                     frames += object_command(path, obj)
@@ -283,7 +303,14 @@ class Publisher:
                 for (path, key), value in properties.items():
                     frames += property_command(path, key, value)
                 deliver(frames)
+                if not objects:  # new objects (a scene, a label's picture) are one-offs
+                    self._costs.append(drawn + time.thread_time() - cpu)
+                # the median of the last frames, and a frame every 1/MIN_RATE_HZ s at least
+                typical = sorted(self._costs)[len(self._costs) // 2] if self._costs else 0.0
+                least = typical / self.budget if self.budget else 0.0
+                spacing = min(max(self._period, least), 1.0 / MIN_RATE_HZ)
                 with self._cond:
+                    self._next = start + spacing
                     self._busy = False
                     self.sent += 1
                     self._cond.notify_all()
