@@ -7,9 +7,9 @@ from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
+from ...errors import WorkbenchError
 from ...instantiate import natives
 from ...kinematics.loop import WRENCH_COMPONENTS
-from ...errors import WorkbenchError
 from ..base import Script, problem
 
 if TYPE_CHECKING:
