@@ -1,4 +1,4 @@
-"""The command line (DESIGN §11): ``workbench run | check | show | export | diagram``.
+"""The command line (DESIGN §11): ``workbench run | check | show | export | diagram | list``.
 
 Every command loads the skill library (``skills/``; with ``--library core``
 only ``skills/core/``, for files that define their own versions of library
@@ -358,7 +358,13 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("--skill")
     d.add_argument("-o", "--output", metavar="OUT.svg")
     d.set_defaults(func=_cmd_diagram)
-    for command in (r, c, s, e, d):
+    li = sub.add_parser("list", help="the library's skills: id, prototype, description, "
+                                      "basic parameters with defaults")
+    li.add_argument("files", nargs="*", metavar="FILE.xml")
+    li.add_argument("--robot", default="panda")
+    li.add_argument("--json", action="store_true")
+    li.set_defaults(func=_cmd_list)
+    for command in (r, c, s, e, d, li):
         command.add_argument(
             "--library", choices=("all", "core"), default="all",
             help="all: load skills/ first (the default); core: only skills/core/, for files "
@@ -374,6 +380,11 @@ def _cmd_diagram(args: argparse.Namespace) -> int:
     view = _skill(_library([args.file], None, args.library), args.file, args.skill,
                   runnable=True)
     return cmd_diagram(args, view)
+
+
+def _cmd_list(args: argparse.Namespace) -> int:
+    from .cli_list import cmd_list
+    return cmd_list(args, _library(args.files, args.robot, args.library))
 
 
 def main(argv: list[str] | None = None) -> int:
