@@ -23,6 +23,8 @@ frame's origin and ``omega`` its angular velocity, both in world axes
 `update` runs ``mj_kinematics`` and ``mj_comPos`` only -- what poses and
 Jacobians need -- not ``mj_makeConstraint`` as `mink.Configuration.update`
 does for models with equality constraints (the Panda's finger coupling).
+It also empties ``evaluations``, what kinematic loops evaluated at the
+configuration before (loops of the same chains share one evaluation a cycle).
 Call ``configuration.update()`` if mink's equality tasks share the tree's
 configuration.
 
