@@ -43,6 +43,32 @@ SKILLS = """<library>
       </clone>
     </member>
   </clone>
+  <clone id="t_relative_ptp" prototype="relative_ptp">
+    <member id="offsets">0.2, 0, 0, 0, 0, 0, -0.1</member>
+  </clone>
+  <clone id="t_relative_mixed" prototype="cartesian">
+    <member id="tool">grip_point</member>
+    <member id="target">component_2</member>
+    <member id="tasks">
+      <clone id="mixed" prototype="task">
+        <member id="coordinates">x, z</member>
+        <member id="desired">0.01, -8</member>
+        <member id="controller_assignments">
+          <clone prototype="controller_assignment">
+            <member id="coordinates">x</member>
+            <member id="controller"><clone prototype="position_controller"/></member>
+          </clone>
+          <clone prototype="controller_assignment">
+            <member id="coordinates">z</member>
+            <member id="controller"><clone prototype="force_controller"/></member>
+          </clone>
+        </member>
+      </clone>
+    </member>
+    <member id="scripts">
+      <clone prototype="relative_desired_script"/>
+    </member>
+  </clone>
   <clone id="t_joint_tracking" prototype="concurrency_skill">
     <member id="skills">
       <clone id="track" prototype="joint_tracking">
@@ -184,6 +210,32 @@ def test_relative_ptp_turns_by_its_offsets_from_each_start(lib: wb.Library) -> N
     step = np.array([0.2, 0, 0, 0, 0, 0, -0.1])
     assert np.abs(q[second] - (HOME + step)).max() < 0.003    # the first from home
     assert np.abs(q[-1] - (q[second] + step)).max() < 0.003   # the second from there
+
+
+def test_relative_ptp_edited_while_it_runs_still_counts_from_its_start(
+        lib: wb.Library) -> None:
+    s = Session(lib, scene="tabletop")
+    s.start("t_relative_ptp")
+    s.step(50)
+    offsets = lib["t_relative_ptp"]["offsets"]
+    offsets.value = [0, 0, 0, 0, 0, 0, 0.15]
+    try:
+        result = s.resume(timeout=10)
+    finally:
+        offsets.value = [0.2, 0, 0, 0, 0, 0, -0.1]
+    assert result.event == "succeeded", result.message
+    q = np.asarray(result.trace.q)
+    assert np.abs(q[-1] - (HOME + [0, 0, 0, 0, 0, 0, 0.15])).max() < 0.003
+
+
+def test_relative_desired_counts_positions_from_the_start_but_keeps_forces(
+        lib: wb.Library) -> None:
+    s = Session(lib, scene="tabletop")
+    x0 = s.tree.relative("component_2", "grip_point").translation[0]
+    s.start("t_relative_mixed")
+    s.step(1)
+    task = s.runner.root.tasks[0]  # type: ignore[union-attr]
+    assert task.desired == pytest.approx([x0 + 0.01, -8.0], abs=1e-6)
 
 
 def test_joint_tracking_holds_the_joints_at_its_positions(lib: wb.Library) -> None:
