@@ -267,3 +267,17 @@ def test_a_loop_without_a_frame_tree_fills_the_first_columns(tree: FrameTree) ->
     assert task.velocity.tolist() == [0.75]
     jac = task.compute_jacobian(tree.configuration)   # mink's model: 9 columns
     assert jac.tolist() == [[0.0, 1.0, 0.0] + [0.0] * (tree.model.nv - 3)]
+
+
+def test_a_task_made_in_python_refuses_a_controller_that_cannot_serve_its_coordinates(
+        loop: KinematicLoop) -> None:
+    with pytest.raises(wb.WorkbenchError) as err:
+        Task(loop, ["x", "y", "z"], None, [(["x", "y", "z"], VelocityFeedforwardController(
+            [0.1, 0.2]))], name="push", where="cell.py:4")
+    assert err.value.where == "cell.py:4"
+    assert err.value.message == (
+        "velocity_feedforward_controller: 'velocity' has 2 values for 3 coordinates "
+        "(x, y, z); give one value or one per coordinate")
+    task = Task(loop, ["x", "y"], None, [(["x", "y"], VelocityFeedforwardController([0.1, 0.2]))])
+    task.update(task.loop.evaluate(), 0.004)
+    assert task.velocity == pytest.approx([0.1, 0.2])

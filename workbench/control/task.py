@@ -119,6 +119,8 @@ class Task(mink.Task):
         if uncovered:
             raise WorkbenchError(f"task '{name}': coordinate '{uncovered[0]}' has no "
                                  "controller (no controller_assignment lists it)", where)
+        for names, controller in controllers:  # as a spec's are (ControllerSpec.build)
+            controller.bind(tuple(c for c in names if c in coordinates), where)
         self._setup(loop, coordinates, desired, controllers, name, where, nv, dofs)
 
     @classmethod
