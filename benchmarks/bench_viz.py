@@ -3,10 +3,13 @@ lin_motions shuttling between the two parts of the tabletop), headless,
 without and with a `wb.Viewer` attached to the session, alternating in the
 same process so that both see the same machine load.
 
-A cycle's time here is the wall time of the whole ``session.run`` divided by
-its cycles: the loop, the observers that record and publish the run, and the
-viewer's threads competing for the interpreter (its publisher and its
-server, which run in this process). No browser is connected: the server then
+One session runs it, with the viewer attached (``session.viewer = v``) and
+detached in turn: two sessions of one scene differ by a few per cent on their
+own, as much as what is measured. A cycle's time here is the wall time of the
+whole ``session.run`` divided by its cycles: the loop, the observers that
+record and publish the run, and the viewer's publishing thread competing for
+the interpreter (the server runs in this process too, woken only for a
+connected browser). No browser is connected: the server then
 applies each batch to its scene tree only (a connected page adds the sending,
 on the server's thread).
 
@@ -50,18 +53,22 @@ def main() -> None:
         lib = wb.load(application(Path(tmp)), library=True, robot="panda")
     viewer = wb.Viewer()
     try:
-        plain = wb.Session(lib, scene="tabletop", rate=250)
-        watched = wb.Session(lib, scene="tabletop", rate=250, viewer=viewer)
-        timed_run(plain)  # warm-up: first-run imports and caches, for both
-        timed_run(watched)
+        # One session, the viewer attached and detached between runs: two sessions of
+        # the same scene differ by a few per cent on their own (where their arrays
+        # lie in memory), as much as the viewer costs.
+        session = wb.Session(lib, scene="tabletop", rate=250)
+        for watching in (False, True):  # warm-up: first-run imports, caches, labels
+            session.viewer = viewer if watching else None
+            timed_run(session)
         wall: dict[bool, list[float]] = {False: [], True: []}
         cpu: dict[bool, list[float]] = {False: [], True: []}
         ends: set[tuple[str | None, int]] = set()
         sent = viewer.server.batches_received
         for i in range(ROUNDS):
             # alternate which goes first, so a drift in load favours neither
-            order = [(plain, False), (watched, True)]
-            for session, watching in order if i % 2 == 0 else order[::-1]:
+            order = [False, True]
+            for watching in order if i % 2 == 0 else order[::-1]:
+                session.viewer = viewer if watching else None
                 us, cpu_us, result = timed_run(session)
                 wall[watching].append(us)
                 cpu[watching].append(cpu_us)

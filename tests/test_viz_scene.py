@@ -391,6 +391,9 @@ def test_a_viewer_set_while_a_run_is_paused_follows_the_rest_of_it(lib, viewer, 
     publish = LiveView.publish
     monkeypatch.setattr(LiveView, "publish", lambda self, loop=None: (built.append(loop),
                                                                       publish(self, loop)))
+    # 30 frames a second, not fewer as a costly frame in a run going flat out would
+    # have it: the rest of the run takes a tenth of a second here
+    monkeypatch.setattr("workbench.viz.live.BUDGET", None)
     s = wb.Session(lib, scene="tabletop")
     s.start("my_approach")
     s.step(10)

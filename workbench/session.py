@@ -107,6 +107,7 @@ class Session:
         self._recorder: Any = None
         self._viewer: Any = None
         self._live: Any = None
+        self._drawings: dict[int, Any] = {}  # the LiveView made for each viewer (by id)
         if viewer is not None:
             self._attach(viewer, where)
 
@@ -133,9 +134,14 @@ class Session:
         world = self.robot.world
         try:
             viewer.attach(self._frame_names)
-            live = LiveView(viewer, world.model, world.data, self.tree, world.frames,
-                            self.robot.description.sensor_site,
-                            paced=lambda: world.realtime)
+            last = self._drawings.get(id(viewer))
+            if last is not None and last.viewer is viewer and not last.stopped:
+                live = last  # the same viewer again: its drawing, and what it has made
+            else:
+                live = LiveView(viewer, world.model, world.data, self.tree, world.frames,
+                                self.robot.description.sensor_site,
+                                paced=lambda: world.realtime)
+                self._drawings[id(viewer)] = live
             live.show()
             live.publish(self.runner)
             live.flush()
