@@ -47,3 +47,21 @@ def test_a_run_leaves_a_freeze_made_before_it_as_it_was(session: Session) -> Non
         assert gc.get_freeze_count() > 0  # not unfrozen by the run
     finally:
         gc.unfreeze()
+
+
+def test_a_run_lets_young_objects_pile_up_before_collecting_and_restores_the_threshold(
+        session: Session) -> None:
+    before = gc.get_threshold()
+    seen: list[tuple[int, int, int]] = []
+    session.observers.append(lambda loop: seen.append(gc.get_threshold()))
+    try:
+        session.run("move", timeout=0.1)
+        gc.set_threshold(50_000, before[1], before[2])  # a user's own, higher: kept
+        session.run("move", timeout=0.1)
+    finally:
+        session.observers.clear()
+        after = gc.get_threshold()
+        gc.set_threshold(*before)
+    assert seen and seen[0] == (20_000, before[1], before[2])  # not a collection a cycle
+    assert seen[-1][0] == 50_000
+    assert after == (50_000, before[1], before[2])  # each run restored what it found
