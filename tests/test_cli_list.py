@@ -122,6 +122,13 @@ def test_every_skill_of_the_new_families_has_a_description_of_its_own(
 
 
 def test_a_skill_without_a_description_of_its_own_says_so(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    mine = tmp_path / "mine.xml"
+    mine.write_text('<library><clone id="my_wait" prototype="skill"/></library>')
+    wait = block(listed(capsys, str(mine)), "my_wait")  # the core's "A skill: ..." is not its own
+    assert wait[1] == "    (no description)"
+
+
+def test_every_library_skill_has_a_description_of_its_own(
         capsys: pytest.CaptureFixture[str]) -> None:
-    idle = block(listed(capsys), "idle")       # the core's "A skill: ..." is not its own
-    assert idle[1] == "    (no description)"
+    assert "(no description)" not in listed(capsys)

@@ -1,6 +1,9 @@
 <library>
   <!-- Skills with Cartesian feature coordinates (paper, Listings 2-5). -->
   <clone id="cartesian" prototype="skill">
+    <meta>
+      <member id="description">A tool frame moved relative to a target frame: the Cartesian kinematic loop (x, y, z, roll, pitch, yaw of the tool in the target frame) that the Cartesian skills constrain</member>
+    </meta>
     <type id="tool" prototype="frame">
       <meta>
         <member id="description">The tool frame that is moved (e.g. grip_point)</member>
@@ -41,6 +44,9 @@
   </clone>
 
   <clone id="cartesian_tracking" prototype="cartesian">
+    <meta>
+      <member id="description">Tracks a pose of the tool relative to `target`: `axes` follow `offsets` under position control (the rest held at their values too)</member>
+    </meta>
     <clone id="axes" prototype="string_csv"/>
     <clone id="offsets" prototype="float_csv"/>
 
@@ -73,6 +79,9 @@
   </clone>
 
   <clone id="lin_motion" prototype="cartesian_tracking">
+    <meta>
+      <member id="description">Moves the tool in a straight line to `offsets` on `axes` relative to `target` (paper, Listings 3-4); succeeded when every axis is within its tolerance</member>
+    </meta>
     <member id="monitors">
       <clone id="monitor" prototype="control_error_monitor">
         <member id="coordinates" reference_id="axes"/>
@@ -84,6 +93,9 @@
   </clone>
 
   <clone id="hold_pose" prototype="cartesian_tracking">
+    <meta>
+      <member id="description">Holds the tool where it is at the start (a temporary frame), stiffly: other skills of a concurrency move or press while it keeps the rest</member>
+    </meta>
     <member id="target">hold_temp_frame</member>
     <!-- holding is stiffer than moving: a push is corrected within a few cycles -->
     <member id="tasks">
@@ -105,6 +117,9 @@
 
   <!-- Moves the tool relative to the pose it had when the skill started. -->
   <clone id="relative_lin" prototype="lin_motion">
+    <meta>
+      <member id="description">lin_motion by `offsets` on `axes` from where the tool stands at the start (a temporary frame), not from a taught frame</member>
+    </meta>
     <member id="target">relative_lin_start</member>
     <member id="scripts">
       <clone prototype="temp_frame_script">

@@ -1,6 +1,9 @@
 <library>
   <!-- Composed skills (paper, Listing 6). -->
   <clone id="approach" prototype="sequence_skill">
+    <meta>
+      <member id="description">A sequence: above the target at `offsets`, then onto it (paper, Listing 6)</member>
+    </meta>
     <clone id="tool" prototype="frame"/>
     <clone id="target" prototype="frame"/>
     <clone id="offsets" prototype="float_csv"/>

@@ -1,6 +1,9 @@
 <library>
   <!-- Skills with cylindrical and spherical feature coordinates, built like `cartesian`. -->
   <clone id="cylindrical" prototype="skill">
+    <meta>
+      <member id="description">A tool moved relative to a target in cylindrical coordinates (radius, angle, height about the target's z): the loop the cylindrical skills constrain</member>
+    </meta>
     <clone id="tool" prototype="frame"/>
     <clone id="target" prototype="frame"/>
     <member id="kinematic_elements">
@@ -28,6 +31,9 @@
   </clone>
 
   <clone id="spherical" prototype="skill">
+    <meta>
+      <member id="description">A tool moved relative to a target in spherical coordinates (radius, azimuth, elevation about the target's origin): the loop the spherical skills constrain</member>
+    </meta>
     <clone id="tool" prototype="frame"/>
     <clone id="target" prototype="frame"/>
     <member id="kinematic_elements">

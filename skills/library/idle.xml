@@ -1,8 +1,15 @@
 <library>
   <!-- Skills without a task (paper, Fig. 4). -->
-  <clone id="idle" prototype="skill"/>
+  <clone id="idle" prototype="skill">
+    <meta>
+      <member id="description">A skill with nothing to move: the base of waiting, IO and script skills</member>
+    </meta>
+  </clone>
 
   <clone id="idle_duration" prototype="idle">
+    <meta>
+      <member id="description">Waits `duration` seconds, the robot held by the skills beside it (or still)</member>
+    </meta>
     <type id="duration" prototype="float">
       <meta>
         <member id="description">Seconds to idle</member>
@@ -34,6 +41,9 @@
   </type>
 
   <clone id="set_output" prototype="idle">
+    <meta>
+      <member id="description">Sets the digital output `output` to `value`, then succeeds</member>
+    </meta>
     <clone id="output" prototype="string"/>
     <clone id="value" prototype="bool">true</clone>
     <member id="scripts">
@@ -50,6 +60,9 @@
   </clone>
 
   <clone id="wait_for_input" prototype="idle">
+    <meta>
+      <member id="description">Waits until the digital input `input` reads `value`</member>
+    </meta>
     <clone id="input" prototype="string"/>
     <clone id="value" prototype="bool">true</clone>
     <member id="monitors">

@@ -2,6 +2,9 @@
   <!-- Skills with joint coordinates (paper, section IV.A: "similar families of skills are
        created for other types of feature coordinates, e.g. robot joint coordinates"). -->
   <clone id="joint" prototype="skill">
+    <meta>
+      <member id="description">The robot's joints as coordinates (a joint-space loop): the base of the joint skills</member>
+    </meta>
     <member id="kinematic_elements">
       <clone prototype="kinematic_loop">
         <member id="robot_chains">
@@ -16,6 +19,9 @@
   </clone>
 
   <clone id="joint_motion" prototype="joint">
+    <meta>
+      <member id="description">Moves every joint to `positions` (rad) under position control (a point-to-point motion in joint space); succeeded within tolerance</member>
+    </meta>
     <type id="positions" prototype="float_csv">
       <meta>
         <member id="description">Target joint positions (rad), one per joint of the robot</member>
@@ -46,6 +52,9 @@
   </clone>
 
   <clone id="move_home" prototype="joint_motion">
+    <meta>
+      <member id="description">joint_motion to the robot's home posture (`robot.home`)</member>
+    </meta>
     <member id="positions" reference_id="robot.home"/>
   </clone>
 </library>
