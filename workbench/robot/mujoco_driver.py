@@ -69,6 +69,7 @@ class MujocoRobot(RobotInterface):
         self._data = world.data
         # per cycle: the data's arrays fetched once (each attribute read makes a new view)
         self._qpos, self._qvel = world.data.qpos, world.data.qvel
+        self._sensordata, self._wsl = world.data.sensordata, world.wrench_index
         self._clipped = np.zeros(len(self.joints))  # the command, clipped (held by the world)
         self._gripper = world.gripper
         self._qsl, self._dsl = world.arm_qpos, world.arm_dofs
@@ -96,8 +97,8 @@ class MujocoRobot(RobotInterface):
         self._sample_wrench()
 
     def _sample_wrench(self) -> None:
-        w = self.world.true_wrench()
-        w += self._bias
+        # the world's reading (`World.true_wrench`) plus the bias, in one operation
+        w = np.add(self._sensordata[self._wsl], self._bias)
         if self._noisy:
             w += self._rng.normal(0.0, 1.0, 6) * self._noise
         self._wrench = w

@@ -152,6 +152,10 @@ class World:
         self._f_adr = m.sensor_adr[m.sensor(info.sensor_force).id]
         self._t_adr = m.sensor_adr[m.sensor(info.sensor_torque).id]
         self._wsl = contiguous(np.r_[self._f_adr:self._f_adr + 3, self._t_adr:self._t_adr + 3])
+        self.wrench_index = self._wsl
+        """Where ``data.sensordata`` holds the F/T reading ``[force; torque]``."""
+        # the data's sensor array fetched once (each attribute read makes a new view)
+        self._sensordata: np.ndarray = self.data.sensordata
         self.gripper = Gripper(m, self.data, info, auto_grasp)
         self._ee = m.body(info.ee_link).id
         self.frames = taught_frames(scene)
@@ -215,10 +219,12 @@ class World:
     def step(self) -> None:
         """One control period: pushes, physics, inputs, grasp, peripherals, pacing."""
         m, d = self.model, self.data
-        self._apply_pushes()
+        if self._pushes or self._pushed_bodies:
+            self._apply_pushes()
+        track = self._track_peak
         for _ in range(self.substeps):
             mujoco.mj_step(m, d)
-            self._track_peak()
+            track()
         self._cycles += 1
         now = float(d.time)
         while self._schedule and self._schedule[0][0] <= now + 1e-9:
@@ -324,9 +330,7 @@ class World:
     # ------------------------------------------------------------- ground truth
 
     def _track_peak(self) -> None:
-        s = self.data.sensordata
-        fx, fy, fz = s[self._f_adr:self._f_adr + 3].tolist()
-        tx, ty, tz = s[self._t_adr:self._t_adr + 3].tolist()
+        fx, fy, fz, tx, ty, tz = self._sensordata[self._wsl].tolist()
         bx, by, bz, cx, cy, cz = self._tare
         fx, fy, fz, tx, ty, tz = fx - bx, fy - by, fz - bz, tx - cx, ty - cy, tz - cz
         f2 = fx * fx + fy * fy + fz * fz
@@ -338,7 +342,7 @@ class World:
 
     def true_wrench(self) -> np.ndarray:
         """The F/T sensor's noise- and bias-free reading ``[force; torque]`` (a copy)."""
-        return self.data.sensordata[self._wsl].copy()
+        return self._sensordata[self._wsl].copy()
 
     @property
     def max_wrench(self) -> dict[str, float]:
