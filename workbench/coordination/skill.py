@@ -193,20 +193,26 @@ class Skill:
 
     def evaluate(self, cycle: Cycle) -> None:
         """Feature coordinates, Jacobian and wrench of this cycle; tasks updated."""
-        if not self.loops:
+        loops = self.loops
+        if not loops:
             return
-        states = [loop.evaluate() for loop in self.loops]
-        first = states[0]
-        if len(states) == 1:
+        first = loops[0].evaluate()
+        if len(loops) == 1:  # the usual skill: no list of states to make
             self.values, self.jacobian = first.values, first.jacobian
         else:
+            states = [first] + [loop.evaluate() for loop in loops[1:]]
             self.values = np.concatenate([s.values for s in states])
             self.jacobian = np.vstack([s.jacobian for s in states])
         self._wrench, self._cycle = None, cycle
-        update_tasks(self.tasks, cycle.dt, self._task_wrench, {id(self.loops[0]): first})
-        self.errors = {}
-        for task in self.tasks:
-            self.errors.update(task.errors)
+        tasks = self.tasks
+        update_tasks(tasks, cycle.dt, self._task_wrench, {id(loops[0]): first})
+        if len(tasks) == 1:  # a copy: a monitor may keep or change the skill's errors
+            self.errors = dict(tasks[0].errors)
+        else:
+            errors: dict[str, float] = {}
+            for task in tasks:
+                errors.update(task.errors)
+            self.errors = errors
 
     def _task_wrench(self, task: Task) -> np.ndarray | None:
         return self.wrench  # every task of a skill is over its first loop

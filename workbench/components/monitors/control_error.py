@@ -15,6 +15,9 @@ if TYPE_CHECKING:
     from ...model import Parameter
 
 
+_INF = float("inf")
+
+
 class ControlErrorMonitor(Monitor):
     """Raises its event once |error| < threshold for every watched coordinate,
     `samples` cycles in a row. Errors are the skill's task errors (desired −
@@ -50,8 +53,10 @@ class ControlErrorMonitor(Monitor):
 
     def check(self, cycle: Cycle) -> str | None:
         errors = self.skill.errors
-        if all(abs(errors.get(c, float("inf"))) < thr for c, thr in self.thresholds.items()):
-            self._count += 1
+        for c, thr in self.thresholds.items():  # a plain loop: cheaper than all() of a generator
+            if not abs(errors.get(c, _INF)) < thr:
+                self._count = 0
+                break
         else:
-            self._count = 0
+            self._count += 1
         return self.event if self._count >= self.samples else None
