@@ -154,8 +154,9 @@ class World:
         self._wsl = contiguous(np.r_[self._f_adr:self._f_adr + 3, self._t_adr:self._t_adr + 3])
         self.wrench_index = self._wsl
         """Where ``data.sensordata`` holds the F/T reading ``[force; torque]``."""
-        # the data's sensor array fetched once (each attribute read makes a new view)
+        # the data's sensor and control arrays fetched once (each attribute read makes a new view)
         self._sensordata: np.ndarray = self.data.sensordata
+        self._ctrl: np.ndarray = self.data.ctrl
         self.gripper = Gripper(m, self.data, info, auto_grasp)
         self._ee = m.body(info.ee_link).id
         self.frames = taught_frames(scene)
@@ -241,7 +242,7 @@ class World:
     def set_arm_velocity(self, qdot: np.ndarray) -> None:
         """Set the arm servos' velocity targets (rad/s, joint order of the
         description), held until the next call; the plant clamps to its ranges."""
-        self.data.ctrl[self.arm_actuators] = qdot
+        self._ctrl[self.arm_actuators] = qdot
 
     # ------------------------------------------------------------- digital IO
 
