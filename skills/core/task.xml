@@ -23,6 +23,42 @@
     </data>
   </type>
 
+  <!-- Bounds (issue 12): inequality constraints at the task's priority level. -->
+  <type id="bound_task" prototype="task">
+    <meta>
+      <member id="description">Keeps `coordinates` of the skill's kinematic loop within [`lower`, `upper`] as inequality constraints at its priority level (a velocity damper: nearing a bound, a coordinate slows down at `gain`); inside the interval it changes nothing, and a higher-priority task that pulls a coordinate out wins. No controllers: `desired` and `controller_assignments` are not read</member>
+      <member id="implementation">
+        <clone prototype="python">
+          <member id="module">workbench.control.bound_task</member>
+          <member id="class">BoundTask</member>
+        </clone>
+      </member>
+    </meta>
+    <data>
+      <type id="lower" prototype="float_csv">
+        <meta><member id="description">Lower ends, one per coordinate or one for all (m, rad; undefined or -inf: no lower bound)</member></meta>
+      </type>
+      <type id="upper" prototype="float_csv">
+        <meta><member id="description">Upper ends, one per coordinate or one for all (m, rad; undefined or inf: no upper bound)</member></meta>
+      </type>
+      <type id="gain" prototype="float">
+        <meta>
+          <member id="description">Damper gain (1/s): a coordinate nears a bound at most at gain × its distance, so it brakes at up to gain × its speed: a gain the robot's acceleration limits cannot follow lets a fast approach overshoot</member>
+          <member id="restrictions"><member id="min">0</member></member>
+        </meta>
+        <data>5.0</data>
+      </type>
+      <type id="max_velocity" prototype="float">
+        <meta>
+          <member id="description">The fastest a coordinate outside its interval is sent back (m/s or rad/s)</member>
+          <member id="restrictions"><member id="min">0</member></member>
+          <member id="visibility">expert</member>
+        </meta>
+        <data>0.25</data>
+      </type>
+    </data>
+  </type>
+
   <type id="controller" prototype="dictionary">
     <meta>
       <member id="description">A controller: computes the desired coordinate velocities of its coordinates</member>

@@ -45,6 +45,12 @@ above ``tolerance * (1 + ||v_k||)``): ``reason="priority"`` when it lost rank
 to the levels above (or is singular), ``"limits"`` when it kept its rank but
 active joint bounds stopped it.
 
+Bounds (`workbench.control.bound_task`): a level's rows may be intervals
+``lo_k <= J_k q̇ <= v_k`` (`solve`'s ``lowers``; an equality row has
+``lo = v``), two-sided inequalities of the hierarchical mode at their level
+(the sequential method takes none). Such a row's residual is how far
+``J q̇`` lies outside its interval: 0 for a bound that holds.
+
 On failure (a DAQP exit flag < 0, a non-finite row or result: status -100) `solve` returns
 zero velocity -- inside the bounds whenever q is inside its limits -- and
 ``ok=False``; it never returns NaN. The result is clipped to the bounds
@@ -110,6 +116,8 @@ class PrioritySolver:
         self.stacked: tuple[np.ndarray, np.ndarray] | None = None
         """The hierarchical method's last rows, all levels stacked (J; v): arrays of that
         solve alone, which the stack keeps for a report computed later."""
+        self.stacked_lower: np.ndarray | None = None
+        """With bounds: the rows' lower ends, stacked as `stacked` (else None)."""
         self._batch = np.zeros((0, 0, n))
         self._model: daqp.Model | None = None
 
@@ -124,8 +132,12 @@ class PrioritySolver:
 
     def solve(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
               lower: np.ndarray, upper: np.ndarray, names: Sequence[tuple[str, ...]] = (),
-              report: bool = True) -> tuple[np.ndarray, bool, int, list[LevelReport]]:
+              report: bool = True, lowers: Sequence[np.ndarray] | None = None
+              ) -> tuple[np.ndarray, bool, int, list[LevelReport]]:
         """q̇ for the levels (highest first) under ``lower <= q̇ <= upper``.
+
+        `lowers` (hierarchical method only): per level, the lower ends of its rows'
+        intervals ``lowers[k] <= J_k q̇ <= velocities[k]`` (None: all equalities).
 
         Returns:
             ``(qdot, ok, status, reports)``: status is DAQP's exit flag (of the
@@ -134,13 +146,15 @@ class PrioritySolver:
         rows = tuple([j.shape[0] for j in jacobians])
         if rows != self.rows:
             self.rows = rows
-        self.stacked = None
+        self.stacked = self.stacked_lower = None
         if sum(rows) == 0:
             x = np.clip(self._zeros, lower, upper)
             reports = self.level_reports(jacobians, velocities, x, names) if report else []
             return x, True, 1, reports
         if self.method == "hierarchical":
-            x, status = self._hierarchical(jacobians, velocities, lower, upper, rows)
+            x, status = self._hierarchical(jacobians, velocities, lower, upper, rows, lowers)
+        elif lowers is not None:
+            raise ValueError("the sequential method takes no inequality rows (lowers)")
         else:
             x, status = self._sequential(jacobians, velocities, lower, upper)
         self.last_status = status
@@ -148,14 +162,14 @@ class PrioritySolver:
             return np.zeros(self.n), False, status if status < 0 else -100, []
         np.maximum(x, lower, out=x)  # np.clip(x, lower, upper), without its Python wrapper
         np.minimum(x, upper, out=x)
-        reports = self.level_reports(jacobians, velocities, x, names) if report else []
+        reports = self.level_reports(jacobians, velocities, x, names, lowers) if report else []
         return x, True, status, reports
 
     # -- the two methods -------------------------------------------------------
 
     def _hierarchical(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
-                      lower: np.ndarray, upper: np.ndarray, rows: tuple[int, ...]
-                      ) -> tuple[np.ndarray, int]:
+                      lower: np.ndarray, upper: np.ndarray, rows: tuple[int, ...],
+                      lowers: Sequence[np.ndarray] | None = None) -> tuple[np.ndarray, int]:
         self._prepare(rows)
         A = np.concatenate(jacobians)
         bu = np.concatenate((upper, *velocities))
@@ -163,7 +177,13 @@ class PrioritySolver:
         if not (_finite(A) and _finite(v)):
             return np.zeros(self.n), -100
         self.stacked = (A, v)
-        bl = np.concatenate((lower, v))
+        if lowers is None:
+            bl = np.concatenate((lower, v))
+        else:  # interval rows: two-sided inequalities at their level
+            bl = np.concatenate((lower, *lowers))
+            if np.isnan(bl).any():  # an infinite end is DAQP's infinity, not an error
+                return np.zeros(self.n), -100
+            self.stacked_lower = bl[self.n:]
         # one DAQP workspace per structure, its data updated each cycle: daqp.solve's
         # setup and teardown cost ~3 us a call. The zero `sense` starts every solve
         # cold, as daqp.solve does: the same iterations, the same answer.
@@ -221,8 +241,10 @@ class PrioritySolver:
     # -- introspection ---------------------------------------------------------
 
     def level_reports(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
-                      x: np.ndarray, names: Sequence[tuple[str, ...]] = ()) -> list[LevelReport]:
-        """The report of each level for the solution `x` (see module doc)."""
+                      x: np.ndarray, names: Sequence[tuple[str, ...]] = (),
+                      lowers: Sequence[np.ndarray] | None = None) -> list[LevelReport]:
+        """The report of each level for the solution `x` (see module doc); `lowers` as
+        for `solve` (an interval row's residual: how far outside it ``J x`` is)."""
         # rank added by level k = rank(J_1..J_k) - rank(J_1..J_k-1), from the singular
         # values of all the stacks J_1..J_k at once: one batched SVD (zero rows pad)
         p = len(jacobians)
@@ -244,10 +266,16 @@ class PrioritySolver:
             k = J.shape[0]
             rank, previous = totals[i] - previous, totals[i]
             residual = 0.0
-            if k:
+            scale = v
+            if k and lowers is not None:
+                achieved = J @ x
+                scale = np.clip(achieved, lowers[i], v)  # the nearest row values allowed
+                d = achieved - scale
+                residual = float(np.sqrt(d @ d))
+            elif k:
                 d = J @ x - v
                 residual = float(np.sqrt(d @ d))
-            sacrificed = residual > tolerance * (1.0 + float(np.sqrt(v @ v)))
+            sacrificed = residual > tolerance * (1.0 + float(np.sqrt(scale @ scale)))
             reason = ("priority" if rank < k else "limits") if sacrificed else None
             reports.append(LevelReport(i + 1, names[i] if i < len(names) else (), k, rank,
                                        residual, sacrificed, reason))

@@ -27,7 +27,9 @@ posture instead). The result carries the per-level report (`LevelReport`)
 for the trace and the viewer.
 
 It never raises in the loop for numerical reasons and never returns NaN:
-a failed solve gives ``qdot = 0``, ``ok = False`` and a ``status`` text.
+a failed solve gives ``qdot = 0``, ``ok = False`` and a ``status`` text. A
+bound task (`workbench.control.bound_task`) is solved by the hierarchical
+method only: the sequential one fails so, its status naming the task's place.
 """
 
 from __future__ import annotations
@@ -41,6 +43,7 @@ import numpy as np
 from ..errors import WorkbenchError
 from ..kinematics.frames import FrameTree
 from ..robot.description import RobotDescription
+from .bound_task import BoundTask
 from .solver import LevelReport, PrioritySolver
 from .task import Task, update_tasks
 
@@ -69,6 +72,7 @@ class SolveResult:
     _solver: PrioritySolver | None = field(default=None, repr=False)
     _stacked: np.ndarray | None = field(default=None, repr=False)
     _velocity: np.ndarray | None = field(default=None, repr=False)
+    _lower: np.ndarray | None = field(default=None, repr=False)  # bound rows' lower ends
     _counts: Sequence[int] = field(default=(), repr=False)
     _names: Sequence[tuple[str, ...]] = field(default=(), repr=False)
 
@@ -82,13 +86,17 @@ class SolveResult:
                 stacked, velocity = self._stacked, self._velocity
                 assert stacked is not None and velocity is not None
                 jacobians, velocities, end = [], [], 0
+                lower = self._lower
+                lowers: list[np.ndarray] | None = None if lower is None else []
                 for k in self._counts:  # the levels' rows, as views of the stacked ones
                     jacobians.append(stacked[end:end + k])
                     velocities.append(velocity[end:end + k])
+                    if lowers is not None and lower is not None:
+                        lowers.append(lower[end:end + k])
                     end += k
                 self._levels = self._solver.level_reports(jacobians, velocities, self.qdot,
-                                                          self._names)
-                self._solver = self._stacked = self._velocity = None
+                                                          self._names, lowers)
+                self._solver = self._stacked = self._velocity = self._lower = None
         return self._levels
 
 
@@ -314,23 +322,34 @@ class Stack:
         jacobians = []
         velocities = []
         names = []
+        bounded = False
         for level in levels:
             if len(level) == 1:
                 task = level[0]
                 jacobians.append(task.jacobian)
                 velocities.append(task.velocity)
                 names.append(task.level_name)
+                bounded = bounded or isinstance(task, BoundTask)
             else:
                 jacobians.append(np.concatenate([t.jacobian for t in level]))
                 velocities.append(np.concatenate([t.velocity for t in level]))
                 names.append(tuple(t.name for t in level))
+                bounded = bounded or any(isinstance(t, BoundTask) for t in level)
+        # bound tasks' rows are intervals: their lower ends (an equality's: its velocity)
+        lowers = None
+        if bounded:
+            if self.method != "hierarchical":  # a failed solve: zero q̇, the loop's error
+                self.previous[:] = 0.0
+                return SolveResult(np.zeros(self.tree.n_joints), False,
+                                   _refused(levels, self.method))
+            lowers = _lowers(levels)
         if names != self._names:  # the same list while the levels stay (results share it)
             self._names = names
         names = self._names
         lower, upper = self.velocity_bounds(dt)
         eager = self.report is True
         qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
-                                                      names, eager)
+                                                      names, eager, lowers)
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
         self.previous[:] = qdot if ok else 0.0
         if self.commanded is not None:
@@ -345,7 +364,23 @@ class Stack:
                 return SolveResult(qdot, ok, text, [])
             stacked = np.concatenate(jacobians), np.concatenate(velocities)
         return SolveResult(qdot, ok, text, None, self.solver, stacked[0], stacked[1],
+                           None if lowers is None else self.solver.stacked_lower,
                            self.solver.rows, names)
+
+
+def _refused(levels: Sequence[Sequence[Task]], method: str) -> str:
+    """Why a method other than the hierarchical one cannot solve the levels' bounds."""
+    task = next(t for level in levels for t in level if isinstance(t, BoundTask))
+    place = f"{task.where}: " if task.where else ""
+    return (f"{place}bound task '{task.name}': the {method} method has no inequality rows; "
+            "run bounds with method='hierarchical'")
+
+
+def _lowers(levels: Sequence[Sequence[Task]]) -> list[np.ndarray]:
+    """The lower ends of each level's row intervals: a bound task's `velocity_lower`,
+    another task's `velocity` (an equality)."""
+    return [np.concatenate([t.velocity_lower if isinstance(t, BoundTask) else t.velocity
+                            for t in level]) if level else np.zeros(0) for level in levels]
 
 
 def _vector(name: str, values: Sequence[float], n: int) -> np.ndarray:

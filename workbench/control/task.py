@@ -127,6 +127,9 @@ class Task(mink.Task):
     def from_spec(cls, spec: TaskSpec, loop: Any, *, nv: int | None = None,
                   dofs: Sequence[int] | slice | None = None) -> Task:
         """The task of a checked spec over `loop` (whose coordinates the spec names)."""
+        build = getattr(spec, "build", None)
+        if build is not None:  # a variant's spec builds its own task (a BoundTaskSpec)
+            return build(loop, nv=nv, dofs=dofs)
         task = cls.__new__(cls)
         controllers = [(c.coordinates, c.build()) for c in spec.controllers]
         task._setup(loop, spec.coordinates, spec.desired, controllers, spec.name, spec.where,

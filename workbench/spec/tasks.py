@@ -11,6 +11,11 @@ assigned twice or left without a controller, a controller's bad value
 (`Controller.specify`), a pitch no roll-pitch-yaw coordinate reaches.
 `workbench.control.task.Task.from_spec` then builds the task without
 checking again.
+
+A ``bound_task`` (`workbench.control.bound_task`) has no controllers: its
+``lower`` and ``upper`` (one value per coordinate, or one for all; undefined:
+unbounded) become a `BoundTaskSpec`, refused where a value was set when a
+list has the wrong length or a lower end lies above its upper end.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from ..control.bound_task import BoundTaskSpec, check_bounds
 from ..control.controllers import Controller, ControllerSpec
 from ..control.task import Task, TaskSpec
 from ..errors import WorkbenchError
@@ -50,6 +56,8 @@ def task_spec(param: Parameter, skill: Parameter, coordinates: tuple[str, ...]) 
         raise WorkbenchError(  # where the coordinates were given (the user's axes, say)
             f"task '{name}': coordinate '{twice}' is listed twice",
             value_where(param["coordinates"]) or param["coordinates"].where or param.where)
+    if param.is_a("bound_task"):
+        return _bound_spec(param, skill, name, tuple(chosen))
     try:
         desired = conventions.desired_by_coordinate(skill, param)
     except WorkbenchError as err:
@@ -71,6 +79,34 @@ def task_from_parameters(param: Parameter, *, skill: Parameter, loop: Any,
                          **context: Any) -> Task:
     """The task a ``task`` parameter of `skill` describes, over `loop` (checked)."""
     return Task.from_spec(task_spec(param, skill, tuple(loop.coordinates)), loop, **context)
+
+
+def _bound_spec(param: Parameter, skill: Parameter, name: str,
+                chosen: tuple[str, ...]) -> BoundTaskSpec:
+    ends = []
+    for key, default in (("lower", -np.inf), ("upper", np.inf)):
+        given = param[key].value
+        try:
+            if given is not None and len(given) == 1:  # one value for all coordinates
+                values = dict.fromkeys(chosen, float(given[0]))
+            else:
+                values = conventions.per_coordinate(skill, param["coordinates"], param[key],
+                                                    default)
+        except WorkbenchError as err:
+            raise _at_value(err, param[key]) from None
+        ends.append(tuple(float(values[c]) for c in chosen))
+    gain, max_velocity = param["gain"].value, param["max_velocity"].value
+    lower, upper = ends
+    try:
+        check_bounds(name, chosen, lower, upper, gain, max_velocity)
+    except WorkbenchError as err:  # at the end that was set (upper, unless only lower was)
+        place = param["upper"] if param["upper"].value is not None else param["lower"]
+        if "gain" in err.message or "max_velocity" in err.message:
+            place = param["gain" if "gain" in err.message else "max_velocity"]
+        raise WorkbenchError(err.message, value_where(place) or place.where
+                             or param.where) from None
+    return BoundTaskSpec(name, param.path, param.where, chosen, (0.0,) * len(chosen), (),
+                         lower, upper, float(gain), float(max_velocity))
 
 
 def _controllers(param: Parameter, name: str, chosen: tuple[str, ...], skill: Parameter,
