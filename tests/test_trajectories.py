@@ -239,3 +239,23 @@ def test_a_bad_limit_is_refused_at_its_file_and_line(
     with pytest.raises(wb.WorkbenchError, match=message) as err:
         Session(lib, scene="tabletop").run("bad", timeout=1)
     assert "bad.xml:4" in str(err.value)
+
+
+def test_lin_trajectory_turns_the_short_way_round_to_an_angle_given_a_turn_away(
+        lib: wb.Library) -> None:
+    s = Session(lib, scene="tabletop")
+    rel = s.tree.relative("component_2", "grip_point")
+    roll, pitch, yaw = pin.rpy.matrixToRpy(rel.rotation)
+    goal = [*rel.translation, roll, pitch, yaw - 0.3 + 2 * np.pi]   # 0.3 rad back, written
+    result = s.run("t_lin", timeout=20, overrides={"t_lin.axes": "x, y, z, roll, pitch, yaw",
+                                                   "t_lin.offsets": goal})
+    assert result.event == "succeeded", result.message
+    yaws = []
+    for q, e in zip(result.trace.q, result.trace.errors, strict=True):
+        s.tree.update(q)
+        actual = pin.rpy.matrixToRpy(s.tree.relative("component_2", "grip_point").rotation)[2]
+        yaws.append(actual + e[result.trace.tasks()[0]]["yaw"])
+    turned = np.diff(np.unwrap(yaws))
+    assert np.sum(np.abs(turned)) == pytest.approx(0.3, abs=0.005)   # not 2 pi - 0.3
+    final = pin.rpy.matrixToRpy(s.tree.relative("component_2", "grip_point").rotation)[2]
+    assert np.angle(np.exp(1j * (final - (yaw - 0.3)))) == pytest.approx(0.0, abs=0.005)
