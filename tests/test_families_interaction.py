@@ -77,6 +77,12 @@ USER = """<library>
   <clone id="go" prototype="user_confirm">
     <member id="timeout">0.2</member>
   </clone>
+  <clone id="fence" prototype="bounded_lin">
+    <member id="tool">grip_point</member> <member id="target">component_2</member>
+  </clone>
+  <clone id="posture" prototype="ptp_trajectory">
+    <member id="positions">0, -0.6, 0, -2.2, 0, 1.6, 0.8</member>
+  </clone>
 </library>
 """
 
@@ -191,7 +197,8 @@ def test_log_of_an_unknown_value_is_refused_at_its_line(tmp_path: Path) -> None:
 # ------------------------------------------------------------------ a user's clones
 
 @pytest.mark.parametrize("skill, event", [("lower", "succeeded"), ("wrist", "succeeded"),
-                                          ("screw_path", "succeeded"), ("go", "not_confirmed")])
+                                          ("screw_path", "succeeded"), ("go", "not_confirmed"),
+                                          ("fence", "succeeded"), ("posture", "succeeded")])
 def test_a_three_line_clone_of_each_family_runs(tmp_path: Path, skill: str,
                                                 event: str) -> None:
     path = tmp_path / "mine.xml"
