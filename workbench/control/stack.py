@@ -48,7 +48,7 @@ from .solver import LevelReport, PrioritySolver
 from .task import Task, update_tasks
 
 _RESYNC = 0.05  # rad: a commanded position this far from the measured one is dropped
-_largest, _smallest = np.maximum.reduce, np.minimum.reduce  # a.max()'s wrapper costs 2x
+_smallest = np.minimum.reduce  # a.min()'s wrapper costs 2x
 
 
 @dataclass(slots=True)
@@ -149,9 +149,12 @@ class Stack:
         self._qpos = tree.data.qpos
         self._qpos_index = tree.qpos_index
         self._bounds = np.zeros((2, n))  # rows: lower, upper (views below, filled in place)
-        self._distance = np.zeros((2, n))  # to the upper and the lower limit, then speeds
+        # rows: _RESYNC - |commanded - q|, then the distances to the upper and the lower
+        # limit (later speeds): one reduction tells whether a cycle is a usual one
+        self._checks = np.zeros((3, n))
+        self._gap = self._checks[0]
+        self._distance = self._checks[1:]
         self._rows = (self._distance[0], self._distance[1])
-        self._gap = np.zeros(n)
         self._ones = np.ones((2, n))
         self._cached: tuple[Any, ...] = (None, None, None)  # what the constants are for
         self._constants_now: tuple[np.ndarray, ...] = ()
@@ -214,18 +217,23 @@ class Stack:
         step, step_pm, minus, half, limit = self._constants(dt)
         c = self.commanded
         gap = self._gap
+        d = self._distance
+        d_up, d_lo = self._rows
         if c is not None:
             np.subtract(c, q, out=gap)
             np.abs(gap, out=gap)
-        if c is None or _largest(gap) > _RESYNC:
-            c = self.commanded = q.copy()  # start, or the servo lost its target
-        d = self._distance
-        d_up, d_lo = self._rows
-        np.subtract(self.upper, c, out=d_up)
-        np.subtract(c, self.lower, out=d_lo)
-        if _smallest(d, None) < 0.0:  # past a limit
-            self._braking_bounds_outside(c, step, dt)
-            return
+            np.subtract(_RESYNC, gap, out=gap)  # < 0 exactly where |c - q| > _RESYNC
+            np.subtract(self.upper, c, out=d_up)
+            np.subtract(c, self.lower, out=d_lo)
+            usual = _smallest(self._checks, None) >= 0.0  # NaN: not usual
+        if c is None or not usual:
+            if c is None or _smallest(gap) < 0.0:
+                c = self.commanded = q.copy()  # start, or the servo lost its target
+                np.subtract(self.upper, c, out=d_up)
+                np.subtract(c, self.lower, out=d_lo)
+            if _smallest(d, None) < 0.0:  # past a limit
+                self._braking_bounds_outside(c, step, dt)
+                return
         # braking distance (see _braking_bounds_outside): v <= a dt (sqrt(1 + 2 d / (a dt²))
         # - 1), with 2 d / (a dt²) as d / (a dt² / 2): exactly the same value
         ones = self._ones
