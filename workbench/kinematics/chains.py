@@ -117,7 +117,7 @@ class PoseChain(Chain):
         """
         rpy = rpy_of(rotation)
         values[3:] = rpy
-        jacobian[3:] = np.dot(rpy_rate_map(rpy), twist_jacobian[3:])
+        np.dot(rpy_rate_map(rpy), twist_jacobian[3:], out=jacobian[3:])  # no temporary
         self._position(translation, twist_jacobian[:3], values, jacobian)
 
     def _position(self, p: np.ndarray, twist_jacobian: np.ndarray,
