@@ -252,8 +252,8 @@ class KinematicLoop:
 
     def _keep(self, memo: dict[int, object], values: np.ndarray,
               jacobian: np.ndarray) -> LoopState:
-        values.flags.writeable = False  # shared: nobody changes them
-        jacobian.flags.writeable = False
+        values.setflags(write=False)  # shared: nobody changes them (flags.writeable = False
+        jacobian.setflags(write=False)  # costs twice as much)
         state = LoopState(values, self.coordinates, jacobian)
         if self._token is not None:
             memo[self._token] = state
