@@ -116,6 +116,10 @@ class FrameTree:
         self._qpos_index: slice | np.ndarray = contiguous(qpos)
         self._dof_index: slice | np.ndarray = contiguous(dofs)
         self._jac_buffer = np.zeros((6, m.nv))  # mj_jac's [jacp; jacr]
+        # its views, made once: mj_jac's two outputs, and the arm's columns when consecutive
+        self._jac_rows = (self._jac_buffer[:3], self._jac_buffer[3:])
+        self._jac_arm = (self._jac_buffer[:, self._dof_index]
+                         if isinstance(self._dof_index, slice) else None)
         self._qpos = self.data.qpos  # views into the MuJoCo data, fetched once
         weld = m.body_weldid
         body_rotations = self.data.xmat.reshape(m.nbody, 3, 3)
@@ -326,9 +330,12 @@ class FrameTree:
     def _jacobian(self, frame: Frame, origin: np.ndarray) -> np.ndarray:
         if frame.fixed:
             return np.zeros((6, len(self.joints)))
-        buffer = self._jac_buffer
-        mujoco.mj_jac(self.model, self.data, buffer[:3], buffer[3:], origin, frame.body)
-        return buffer[:, self._dof_index]  # a copy when the arm's dofs are not consecutive
+        jacp, jacr = self._jac_rows
+        mujoco.mj_jac(self.model, self.data, jacp, jacr, origin, frame.body)
+        arm = self._jac_arm
+        if arm is not None:
+            return arm
+        return self._jac_buffer[:, self._dof_index]  # a copy: the arm's dofs not consecutive
 
     def relative_jacobian(self, base: str, tip: str) -> np.ndarray:
         """Jacobian (6 x n_joints) of the motion of `tip` relative to `base`.
