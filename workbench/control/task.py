@@ -163,6 +163,7 @@ class Task(mink.Task):
         self._force_components = np.array(
             [wrench_component(coordinates[i]) for i in self._force_rows], dtype=int)
         self.needs_wrench = bool(force_rows)
+        self._positions = len(force_rows) < k  # rows not force controlled: desired - actual
         self._angles = contiguous([i for i, c in enumerate(coordinates)
                                    if c.rsplit(".", 1)[-1] in ANGLES
                                    and i not in set(force_rows)])
@@ -221,7 +222,8 @@ class Task(mink.Task):
         """
         index = self.index
         error = self.error
-        np.subtract(self.desired, state.values[index], out=error)
+        if self._positions:  # (force rows: their force error, below, replaces it)
+            np.subtract(self.desired, state.values[index], out=error)
         wrapped = self._wrapped
         if wrapped is not None:  # wrap(), in place: the same operations
             np.add(wrapped, self._pi, out=wrapped)
