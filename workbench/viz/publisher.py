@@ -33,7 +33,7 @@ import threading
 import time
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from functools import lru_cache
+from functools import lru_cache, partial
 from typing import Any
 
 import numpy as np
@@ -161,6 +161,11 @@ def send_batch(socket: zmq.Socket, commands: Iterable[list[bytes]]) -> None:
     frames: list[bytes] = []
     for command in commands:
         frames += command
+    send_frames(socket, frames)
+
+
+def send_frames(socket: zmq.Socket, frames: list[bytes]) -> None:
+    """The commands' frames (three each, in a row) as one ``batch`` round trip."""
     socket.send_multipart([b"batch", pack_batch(frames)])
     reply = socket.recv()
     if reply != b"ok":
@@ -278,7 +283,7 @@ class Publisher:
             sock.setsockopt(zmq.RCVTIMEO, _REQUEST_TIMEOUT_MS)
             sock.setsockopt(zmq.SNDTIMEO, _REQUEST_TIMEOUT_MS)
             sock.connect(deliver)
-            deliver = _sender(sock)
+            deliver = partial(send_frames, sock)
         try:
             while True:
                 with self._cond:
@@ -322,13 +327,3 @@ class Publisher:
         finally:
             if sock is not None:
                 sock.close(linger=0)
-
-
-def _sender(sock: zmq.Socket) -> Callable[[list[bytes]], None]:
-    """Delivery through a server's zmq socket: one ``batch`` round trip."""
-    def send(frames: list[bytes]) -> None:
-        sock.send_multipart([b"batch", pack_batch(frames)])
-        reply = sock.recv()
-        if reply != b"ok":
-            raise RuntimeError(reply.decode("utf-8", "replace"))
-    return send
