@@ -27,7 +27,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from . import CORE, SKILLS, robot_descriptor
+from . import SKILLS, load
 from .dsl.values import is_basic
 from .errors import Problems, WorkbenchError
 from .model import Library, Parameter
@@ -45,12 +45,7 @@ def _library(files: list[str], robot: str | None, which: str = "all") -> Library
     """The library a command works on: ``skills/`` (`which` ``all``) or only
     ``skills/core/`` (``core``: for files defining their own versions of library
     skills), the robot's descriptor, then `files`."""
-    lib = Library()
-    extra: list[Path] = [SKILLS if which == "all" else CORE]
-    if robot is not None:
-        extra.append(robot_descriptor(robot))
-    lib.load(*extra, *files)
-    return lib
+    return load(*files, library=which == "all", robot=robot)
 
 
 def _default_skill(lib: Library, file: str, runnable: bool) -> str:
