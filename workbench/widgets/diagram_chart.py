@@ -39,7 +39,7 @@ from ..coordination.sequence import SequenceSkill
 from ..coordination.skill import Skill, SkillSpec, TransitionSpec
 from ..coordination.statechart import StatechartSkill
 from ..errors import WorkbenchError
-from ..instantiate import implementation
+from ..instantiate import implementation_class
 from ..model import Parameter
 
 SEQUENCE, CONCURRENCY, STATECHART, SKILL = "sequence", "concurrency", "statechart", "skill"
@@ -100,8 +100,7 @@ class State:
 def kind_of(param: Parameter) -> str | None:
     """``sequence``, ``concurrency``, ``statechart`` (or a composite class's name),
     ``skill`` for a plain skill, None for a parameter that is no skill."""
-    found = implementation(param)
-    klass = found.load() if found is not None else None
+    klass = implementation_class(param)
     if not (isinstance(klass, type) and issubclass(klass, Skill)):
         return None
     if not klass.holds_sub_skills:

@@ -124,8 +124,7 @@ class Panel(w.VBox):
                              "as a group of rows, not as a field", where)
 
     def _view(self, path: str, where: str | None) -> Parameter:
-        base = self.param.path
-        rel = path[len(base):].lstrip(".") if path.startswith((base + ".", base + "[")) else path
+        rel = self._relative(path)
         view = self.param
         try:
             for part in split_path(rel):

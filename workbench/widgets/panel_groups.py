@@ -91,9 +91,10 @@ class Group:
         self.signature = _signature(kids)
         rows: list[Row] = []
         groups: list[Group] = []
+        frames = self.form.frames()  # the same for every row of the group
         for kid, shown_as in kids:
             if shown_as is None:  # a basic value or a reference
-                row = Row(kid, label_of(kid), self.form.edit, self.form.frames())
+                row = Row(kid, label_of(kid), self.form.edit, frames)
                 self.form.adopt(row)
                 rows.append(row)
             else:

@@ -31,6 +31,7 @@ timed out, or stopped), None before and while one runs.
 
 from __future__ import annotations
 
+import html
 import threading
 import time
 from collections.abc import Callable
@@ -290,9 +291,4 @@ class RunControls:
         if not force and now - self._last_status < self.status_interval:
             return
         self._last_status = now
-        self.status.value = f"<span class='wb-status'>{_escape(self.status_text())}</span>"
-
-
-def _escape(text: str) -> str:
-    import html
-    return html.escape(text)
+        self.status.value = f"<span class='wb-status'>{html.escape(self.status_text())}</span>"
