@@ -36,6 +36,7 @@ import ruckig
 
 from ...control.task import ANGLES
 from ...errors import WorkbenchError
+from ...spec.loops import value_where
 from ..base import Script, problem
 
 if TYPE_CHECKING:
@@ -44,12 +45,6 @@ if TYPE_CHECKING:
     from ...model import Parameter
 
 LIMITS = ("max_velocity", "max_acceleration", "max_jerk")
-
-
-def _value_where(param: Parameter) -> str | None:
-    """Where a value was set (a user's member, not the library's reference to it)."""
-    source = param.explain().source
-    return source.where if source is not None and source.where else param.where
 
 
 class TrajectoryScript(Script):
@@ -81,7 +76,7 @@ class TrajectoryScript(Script):
             raise problem(param, f"'{name}' is missing")
         child = param[name]
         given = child.value
-        where = _value_where(child)
+        where = value_where(child) or child.where
         if given is None:
             raise WorkbenchError(f"{child.path} is undefined", where)
         values = [given] if isinstance(given, (int, float)) else list(given)
