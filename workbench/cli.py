@@ -1,4 +1,5 @@
-"""The command line (DESIGN §11): ``workbench run | check | show | export | diagram | list``.
+"""The command line (DESIGN §11): ``workbench run | check | show | export | diagram | list |
+plot | diff | sweep``.
 
 Every command loads the skill library (``skills/``; with ``--library core``
 only ``skills/core/``, for files that define their own versions of library
@@ -29,7 +30,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 from . import SKILLS, load
 from .dsl.values import is_basic
-from .errors import Problems, WorkbenchError
+from .errors import WorkbenchError
 from .model import Library, Parameter
 
 if TYPE_CHECKING:
@@ -75,24 +76,6 @@ def _skill(lib: Library, file: str, skill: str | None, runnable: bool = False) -
         raise WorkbenchError(f"--skill {name}: '{name}' is a {view.prototype}, not a skill",
                              view.where)
     return view
-
-
-def cmd_check(args: argparse.Namespace) -> int:
-    from .checks import static_problems, warnings
-
-    lib = _library(args.paths, args.robot, args.library)
-    problems = Problems()
-    for err in lib.check(strict=True) + static_problems(lib, lib.ids()):
-        problems.add(err)
-    if problems:
-        raise WorkbenchError.several(problems.items)
-    given = _given_ids(lib, args.paths)
-    found = warnings(lib, given)
-    for w in found:
-        print(str(w), file=sys.stderr)
-    print(f"ok: {len(lib)} parameters from {len(lib.files)} files, all references resolved "
-          f"(robot {args.robot})" + (f"; {len(found)} warnings" if found else ""))
-    return 0
 
 
 def _given_ids(lib: Library, paths: list[str]) -> list[str]:
@@ -252,6 +235,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         if html is not None:
             result.save_html(html)
             print(f"wrote the run's replay to {html}", file=sys.stderr)
+        if args.save:
+            saved = result.save(args.save)
+            print(f"saved the run to {saved}", file=sys.stderr)
         code = _exit_code(result)
         if viewer is not None:
             _wait_for_interrupt(f"the viewer stays open at {viewer.url}: Ctrl-C closes it")
@@ -333,10 +319,15 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--html", metavar="OUT.html",
                    help="write the run's replay as one self-contained HTML file")
     r.set_defaults(func=cmd_run)
+    r.add_argument("--save", metavar="RUN.parquet",
+                   help="save the run (trace, events, final frames, parameters) to one file")
     c = sub.add_parser("check", help="load, resolve every reference, static checks")
-    c.add_argument("paths", nargs="+", metavar="FILE_OR_DIR")
+    c.add_argument("paths", nargs="*", metavar="FILE_OR_DIR")
     c.add_argument("--robot", default="panda")
-    c.set_defaults(func=cmd_check)
+    c.add_argument("--scene", help="also check that every frame a skill names is in this scene")
+    c.add_argument("--strict", action="store_true", help="warnings exit 2, like errors")
+    c.add_argument("--explain", metavar="CODE", help="what a warning code means, and its fix")
+    c.set_defaults(func=_cmd_check)
     s = sub.add_parser("show", help="the resolved parameter tree, with provenance")
     s.add_argument("file", metavar="FILE.xml")
     s.add_argument("--skill")
@@ -359,7 +350,35 @@ def parser() -> argparse.ArgumentParser:
     li.add_argument("--robot", default="panda")
     li.add_argument("--json", action="store_true")
     li.set_defaults(func=_cmd_list)
-    for command in (r, c, s, e, d, li):
+    pl = sub.add_parser("plot", help="draw a saved run (task errors, force, q̇, events) as PNG")
+    pl.add_argument("run", metavar="RUN")
+    pl.add_argument("-o", "--output", metavar="OUT.png")
+    pl.set_defaults(func=_cmd_plot)
+    df = sub.add_parser("diff", help="two saved runs: the parameters that differed, the outcomes")
+    df.add_argument("run_a", metavar="RUN_A")
+    df.add_argument("run_b", metavar="RUN_B")
+    df.add_argument("--json", action="store_true")
+    df.set_defaults(func=_cmd_diff)
+    sw = sub.add_parser("sweep", help="run a skill many times under drawn parameters and "
+                                      "displacements; a table of outcomes")
+    sw.add_argument("file", metavar="FILE.xml")
+    sw.add_argument("--skill")
+    sw.add_argument("--robot", default="panda")
+    sw.add_argument("--scene", default="tabletop")
+    sw.add_argument("--runs", type=int, default=20, metavar="N")
+    sw.add_argument("--seed", type=int, default=0)
+    sw.add_argument("--perturb-sigma", action="append", default=[], metavar="BODY=sx,sy,sz",
+                    help="normal displacement of a body, standard deviations in metres")
+    sw.add_argument("--set", action="append", default=[], metavar="PATH=V1,V2,...",
+                    help="a parameter's values to try (a grid; repeatable)")
+    sw.add_argument("--rate", type=float, default=250.0, metavar="HZ")
+    sw.add_argument("--timeout", type=float, default=60.0, metavar="S")
+    sw.add_argument("--workers", type=int, metavar="N", help="local processes (default: cores)")
+    sw.add_argument("--scheduler", metavar="ADDRESS", help="a dask.distributed scheduler")
+    sw.add_argument("-o", "--output", metavar="TABLE.parquet")
+    sw.add_argument("--json", action="store_true", help="print the summary as JSON")
+    sw.set_defaults(func=_cmd_sweep)
+    for command in (r, c, s, e, d, li, sw):
         command.add_argument(
             "--library", choices=("all", "core"), default="all",
             help="all: load skills/ first (the default); core: only skills/core/, for files "
@@ -375,6 +394,29 @@ def _cmd_diagram(args: argparse.Namespace) -> int:
     view = _skill(_library([args.file], None, args.library), args.file, args.skill,
                   runnable=True)
     return cmd_diagram(args, view)
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from .cli_check import cmd_check
+    return cmd_check(args)
+
+
+def _cmd_plot(args: argparse.Namespace) -> int:
+    from .cli_runs import cmd_plot
+    return cmd_plot(args)
+
+
+def _cmd_diff(args: argparse.Namespace) -> int:
+    from .cli_runs import cmd_diff
+    return cmd_diff(args)
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .cli_sweep import cmd_sweep
+    _one_file(args.file)
+    view = _skill(_library([args.file], args.robot, args.library), args.file, args.skill,
+                  runnable=True)
+    return cmd_sweep(args, view)
 
 
 def _cmd_list(args: argparse.Namespace) -> int:

@@ -62,12 +62,17 @@ def read_bytes(data: bytes, name: str) -> list[Node]:
         # libxml2 appends ", line N, column M" to the message; the place is in front.
         msg = msg.split(", line ")[0] if ", line " in msg and msg.endswith(")") is False else msg
         raise WorkbenchError(f"malformed XML: {msg}", f"{name}:{line}") from None
-    if root.tag != "library":
-        raise WorkbenchError(f"the root element must be <library>, not <{root.tag}>",
-                             f"{name}:{root.sourceline}")
+    if root.tag in ("clone", "type"):
+        # one definition on its own, as `Parameter.to_xml()` writes it: a library of one
+        top = [root]
+    elif root.tag == "library":
+        top = list(root)
+    else:
+        raise WorkbenchError(f"the root element must be <library> (or one <clone> or <type>), "
+                             f"not <{root.tag}>", f"{name}:{root.sourceline}")
     problems: list[WorkbenchError] = []
     out: list[Node] = []
-    for el in root:
+    for el in top:
         if not isinstance(el.tag, str):
             continue  # processing instructions
         where = f"{name}:{el.sourceline}"
