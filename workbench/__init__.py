@@ -51,7 +51,7 @@ def robot_descriptor(name: str) -> Path:
     return path
 
 
-__all__ = ["load", "Library", "MujocoRobot", "Parameter", "Session", "Viewer",
+__all__ = ["load", "Library", "MujocoRobot", "Parameter", "RunResult", "Session", "Viewer",
            "WorkbenchError", "diagram", "panel", "robot_descriptor"]
 
 
@@ -59,6 +59,9 @@ def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJo
     if name == "Session":
         from .session import Session
         return Session
+    if name == "RunResult":  # wb.RunResult.load(path): a saved run
+        from .execution.result import RunResult
+        return RunResult
     if name == "Viewer":  # meshcat is imported only when a viewer is asked for
         from .viz.viewer import Viewer
         return Viewer

@@ -87,6 +87,7 @@ class Session:
             raise WorkbenchError(f"solver method '{method}'{_did_you_mean(method, METHODS)}: "
                                  f"use {', '.join(METHODS)}", where)
         self.scene = scene
+        self.perturb = dict(perturb or {})  # what a result's setup says it ran with
         description = RobotDescription.from_parameter(self.robot_param)
         try:
             self.robot = MujocoRobot(description, scene, rate=rate, perturb=perturb,
@@ -178,6 +179,12 @@ class Session:
                 result.recording = self._recorder.recording.copy()
         if result is not None:
             result.devices = self.robot.world.devices()
+            if runner is not None and runner.source is not None:  # the parameters as they ran
+                from .execution.run_file import setup_of
+                result.setup = setup_of(self.library, runner.source,
+                                        robot=str(self.robot_param["name"].value),
+                                        scene=self.scene, rate=self.robot.rate,
+                                        method=self.method, perturb=self.perturb)
         if self._live is not None:
             self._live.publish(runner)
         return result

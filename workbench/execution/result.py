@@ -1,5 +1,7 @@
 """What a run returns: the final event and what raised it, durations, a per-cycle
-trace for plots, and the recording that replays it in a viewer."""
+trace for plots, the recording that replays it in a viewer, and what it ran
+with (`RunSetup`). ``result.save(path)`` keeps it all in one Parquet file and
+``RunResult.load(path)`` reads it back (`workbench.execution.run_file`)."""
 
 from __future__ import annotations
 
@@ -59,6 +61,29 @@ class Cause:
                 "where": self.where, "detail": self.detail}
 
 
+@dataclass(frozen=True)
+class RunSetup:
+    """What a run ran with, as a session hands it to the result: the skill (its
+    parameter path), the robot, scene, control rate, solver method and
+    workpiece displacements, the resolved basic value of every parameter of the
+    skill's tree with the run's overrides applied (``parameters``: path → value;
+    a reference to a non-basic parameter as ``{"reference": target path}``),
+    which skill library it was loaded over (``all``: ``skills/``, ``core``:
+    ``skills/core/``) and the DSL of the library's parameters that are not
+    shipped with the workbench (``dsl``, ``lib.export`` of them): loaded
+    with ``wb.load(file, library=library == "all", robot=robot)`` it runs again."""
+
+    skill: str
+    robot: str
+    scene: str
+    rate: float
+    method: str = "hierarchical"
+    perturb: dict[str, list[float]] = field(default_factory=dict)
+    parameters: dict[str, Any] = field(default_factory=dict)
+    library: str = "all"
+    dsl: str = ""
+
+
 @dataclass
 class RunResult:
     """The outcome of a run. ``event`` is the event the skill ended with; None when
@@ -69,7 +94,9 @@ class RunResult:
     holds the run's frames for `replay` and `save_html` (a
     `workbench.viz.recording.Recording`, kept by the session; None for a loop
     run without one). ``devices`` says what the scene's peripherals did
-    (`workbench.sim.world.World.devices`, filled in by the session)."""
+    (`workbench.sim.world.World.devices`, filled in by the session); ``setup``
+    what it ran with (`RunSetup`, filled in by the session; None for a loop run
+    without one)."""
 
     event: str | None
     sim_time: float
@@ -84,6 +111,7 @@ class RunResult:
     cause: Cause | None = None
     recording: Any = field(default=None, repr=False, compare=False)
     devices: dict[str, dict[str, Any]] = field(default_factory=dict)
+    setup: RunSetup | None = None
 
     @property
     def realtime_factor(self) -> float:
@@ -102,6 +130,30 @@ class RunResult:
         """Write the replay as one self-contained HTML file (opens offline, fetches
         nothing); returns its path."""
         return self._recorded().save_html(path)
+
+    def save(self, path: str | Path) -> Path:
+        """Write the run to one Parquet file (`workbench.execution.run_file`): the trace
+        a row a cycle, and in its metadata the events, final frames, outcome, the
+        recording for `replay`, and what it ran with (`setup`). A path without a
+        suffix gets ``.parquet``; any other suffix is kept. Returns the path written.
+
+        >>> result.save("runs/approach")   # doctest: +SKIP
+        PosixPath('runs/approach.parquet')
+        """
+        from .run_file import write
+        return write(self, Path(path), caller_place())
+
+    @classmethod
+    def load(cls, path: str | Path) -> RunResult:
+        """A run saved with `save`, as it was: events, trace, frames, outcome, setup;
+        `plot` and `replay` work on it (``wall_time`` is the original run's).
+
+        Raises:
+            WorkbenchError: naming the file: it does not exist, is not a Parquet
+                file, is not a saved run, or was written by a newer workbench.
+        """
+        from .run_file import read
+        return read(Path(path), caller_place())
 
     def _recorded(self) -> Any:
         if self.recording is None:
