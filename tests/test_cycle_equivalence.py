@@ -54,15 +54,20 @@ def recorded() -> dict[str, np.ndarray]:
 
 
 def skills_of(recorded: dict[str, np.ndarray]) -> dict[str, str]:
-    """The skills/ folder's DSL files as they were recorded."""
-    return dict(zip(recorded["skills/paths"].tolist(), recorded["skills/texts"].tolist(),
-                    strict=True))
+    """The skills/ folder's DSL files as they were recorded, but the robot prototype as
+    it is now: the robot's descriptor is loaded as it is now, and it edits that
+    prototype's members (a member added to both must load)."""
+    skills = dict(zip(recorded["skills/paths"].tolist(), recorded["skills/texts"].tolist(),
+                      strict=True))
+    skills["core/robot.xml"] = (ROOT / "skills" / "core" / "robot.xml").read_text()
+    return skills
 
 
 class ReplayRobot(RobotInterface):
     """The recorded robot: its readings, cycle by cycle, and its gripper's answers;
-    the commands it is given are kept. q̇ was not recorded (the controller does not
-    read it): it reads NaN, so a cycle that starts reading it fails here."""
+    the commands it is given are kept. q̇ was not recorded (the controller uses it
+    for no command; the loop's safety check only asks that it be finite): it reads
+    zero, so a cycle whose command came to depend on it commands other velocities."""
 
     def __init__(self, data: dict[str, np.ndarray], name: str, rate: float) -> None:
         self.joints = [f"joint{i + 1}" for i in range(7)]
@@ -78,7 +83,7 @@ class ReplayRobot(RobotInterface):
     def read(self) -> RobotState:
         i, d = self.index, self.data
         inputs = dict(zip(self.names, d["inputs"][i].tolist(), strict=True))
-        return RobotState(float(d["time"][i]), d["q"][i].copy(), np.full(7, np.nan),
+        return RobotState(float(d["time"][i]), d["q"][i].copy(), np.zeros(7),
                           d["wrench"][i].copy(), inputs, float(d["gripper"][i]))
 
     def command(self, qdot: np.ndarray) -> None:
