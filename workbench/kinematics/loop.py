@@ -51,7 +51,7 @@ import pinocchio as pin
 
 from ..errors import WorkbenchError
 from .chains import CartesianChain, Chain, CylindricalChain, JointChain, PoseChain, SphericalChain
-from .frames import FrameTree
+from .frames import Frame, FrameTree
 
 WRENCH_COMPONENTS = ("fx", "fy", "fz", "tx", "ty", "tz")
 """The components of a wrench ``[force; torque]``, in the order of `KinematicLoop.wrench`."""
@@ -156,6 +156,9 @@ class KinematicLoop:
         self._single: tuple[PoseChain, object, object] | None = None  # one pose chain
         self._wrench_chain = next((c for c in reversed(self.feature_chains)
                                    if c.is_feature and isinstance(c, PoseChain)), None)
+        self._wrench_rows = np.empty((3, 3))  # `wrench`'s operand, filled in place
+        self._wrench_frames: tuple[Frame, Frame] | None = None  # attached: its handles
+        self._sensor: Frame | None = None  # the sensor's, once `wrench` looked it up
 
     def attach(self) -> KinematicLoop:
         """Look up the loop's frames in the tree (as they are now) for `evaluate`."""
@@ -174,6 +177,9 @@ class KinematicLoop:
             self._parts.append((chain, slice(start, start + n), frames))
             start += n
         self._token = tree.evaluation_token(self._key())
+        chain = self._wrench_chain
+        self._wrench_frames = (None if chain is None else
+                               (tree.frame(chain.base), tree.frame(chain.tip)))
         self._single = None
         if len(self._parts) == 1 and isinstance(self._parts[0][0], PoseChain):
             chain, _rows, (base, tip) = self._parts[0]  # type: ignore[misc]
@@ -278,12 +284,31 @@ class KinematicLoop:
             ``[force; torque]`` (6,): force in target axes, torque about the
             tool origin in target axes.
         """
-        sensor = self.tree.pose(sensor_frame)
-        feature_from_sensor = self.feature_frame().actInv(sensor)
         reading = np.asarray(wrench_in_sensor, dtype=float)
         if reading.shape != (6,):
             raise WorkbenchError(f"a wrench has 6 values (force, torque), not {reading.shape}")
-        return feature_from_sensor.act(pin.Force(reading)).vector
+        tree = self.tree
+        frames = self._wrench_frames
+        if frames is None:  # not attached: by name
+            chain = self._require_wrench_chain()
+            frames = (tree.frame(chain.base), tree.frame(chain.tip))
+        rotation, _ = tree._world(frames[0])
+        _, origin = tree._world(frames[1])
+        sensor = self._sensor
+        if sensor is None or sensor.name != sensor_frame:
+            sensor = tree.frame(sensor_frame)
+            if sensor.kind != "temporary":  # a model frame's handle stays valid: kept
+                self._sensor = sensor
+        sensor_rotation, sensor_origin = tree._world(sensor)
+        # pin.SE3's actInv then act in plain numpy, on rows: [Rs f; Rs tau; ps - pf] Rf
+        # gives force, torque about the sensor and the sensor's offset, in target axes
+        # (the torque about the tool adds offset x force)
+        rows = self._wrench_rows
+        np.dot(reading.reshape(2, 3), sensor_rotation.T, out=rows[:2])
+        np.subtract(sensor_origin, origin, out=rows[2])
+        (fx, fy, fz), (tx, ty, tz), (px, py, pz) = np.dot(rows, rotation).tolist()
+        return np.array((fx, fy, fz, tx + (py * fz - pz * fy), ty + (pz * fx - px * fz),
+                         tz + (px * fy - py * fx)))
 
     def _require_wrench_chain(self) -> PoseChain:
         if self._wrench_chain is None:
