@@ -114,8 +114,9 @@ def test_the_saved_parameters_are_those_the_run_ran_with_overrides_included(lib)
     assert lib["my_lin_motion"].offsets.value == [0.1]  # the override was for that run only
     # the monitor's coordinates are late bound through the clone's axes: the resolved value
     assert setup.parameters["my_lin_motion.monitors.monitor.coordinates"] == ["z"]
-    assert setup.parameters["my_lin_motion.kinematic_elements[0].robot_chains[0]"] == \
-        {"reference": "robot.chain"}
+    assert setup.references["my_lin_motion.monitors.monitor.coordinates"] == "my_lin_motion.axes"
+    assert setup.references["my_lin_motion.kinematic_elements[0].robot_chains[0]"] == \
+        "robot.chain"
 
 
 def test_a_saved_runs_dsl_runs_again_to_the_same_end(lib, tmp_path):

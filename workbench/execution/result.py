@@ -66,12 +66,13 @@ class RunSetup:
     """What a run ran with, as a session hands it to the result: the skill (its
     parameter path), the robot, scene, control rate, solver method and
     workpiece displacements, the resolved basic value of every parameter of the
-    skill's tree with the run's overrides applied (``parameters``: path → value;
-    a reference to a non-basic parameter as ``{"reference": target path}``),
-    which skill library it was loaded over (``all``: ``skills/``, ``core``:
-    ``skills/core/``) and the DSL of the library's parameters that are not
-    shipped with the workbench (``dsl``, ``lib.export`` of them): loaded
-    with ``wb.load(file, library=library == "all", robot=robot)`` it runs again."""
+    skill's tree with the run's overrides applied (``parameters``: path → value,
+    a reference's the value it resolved to), where each reference of the tree
+    resolved to (``references``: path → the parameter path), which skill
+    library it was loaded over (``all``: ``skills/``, ``core``: ``skills/core/``)
+    and the DSL of the library's parameters that are not shipped with the
+    workbench (``dsl``, ``lib.export`` of them): loaded with ``wb.load(file,
+    library=library == "all", robot=robot)`` it runs again."""
 
     skill: str
     robot: str
@@ -80,6 +81,7 @@ class RunSetup:
     method: str = "hierarchical"
     perturb: dict[str, list[float]] = field(default_factory=dict)
     parameters: dict[str, Any] = field(default_factory=dict)
+    references: dict[str, str] = field(default_factory=dict)
     library: str = "all"
     dsl: str = ""
 

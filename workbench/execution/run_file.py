@@ -77,31 +77,34 @@ def setup_of(library: Library, skill: Parameter, *, robot: str, scene: str, rate
     top = skill.path.split(".", 1)[0].split("[", 1)[0]
     if top not in own and top in library.ids():
         own.append(top)
+    values, references = parameters_of(skill)
     return RunSetup(skill=skill.path, robot=robot, scene=scene, rate=float(rate),
                     method=method,
                     perturb={b: [float(v) for v in d] for b, d in perturb.items()},
-                    parameters=parameters_of(skill), library=library_part,
+                    parameters=values, references=references, library=library_part,
                     dsl=library.export(own) if own else "")
 
 
-def parameters_of(skill: Parameter) -> dict[str, Any]:
+def parameters_of(skill: Parameter) -> tuple[dict[str, Any], dict[str, str]]:
     """Every basic value of `skill`'s parameter tree as the run reads it (path →
-    value); a reference to a dictionary, list or skill as ``{"reference": path}``;
-    a value that cannot be read as ``{"error": message}``."""
+    value: a reference to a basic value gives the value it resolves to; one that
+    cannot be read is ``{"error": message}``), and where each reference of the
+    tree resolves to (path → the parameter's path it stands for)."""
     from ..dsl.values import is_basic
     from ..model import walk
 
-    out: dict[str, Any] = {}
+    values: dict[str, Any] = {}
+    references: dict[str, str] = {}
     for view in walk(skill, problems=Problems()):
         try:
+            if view.is_reference:
+                references[view.path] = view.resolved().path
             kind = view.kind
             if kind is not None and is_basic(kind):
-                out[view.path] = _plain(view.value)
-            elif view.is_reference:
-                out[view.path] = {"reference": view.resolved().path}
+                values[view.path] = _plain(view.value)
         except WorkbenchError as err:
-            out[view.path] = {"error": err.message}
-    return out
+            values[view.path] = {"error": err.message}
+    return values, references
 
 
 def _plain(value: Any) -> Any:
