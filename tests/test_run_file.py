@@ -199,6 +199,13 @@ def test_a_run_that_timed_out_saves_and_loads_as_timed_out(lib, tmp_path):
     assert [list(r) for r in back.trace.errors] == [[HIGH, LOW]] * len(result.trace)
 
 
+def test_saving_into_a_missing_folder_is_an_error_at_the_callers_line(touch, tmp_path):
+    with pytest.raises(WorkbenchError, match="folder .* does not exist") as err:
+        touch.save(tmp_path / "nowhere" / "run.parquet")
+    assert str(err.value).startswith(f"{HERE}:")
+    assert not (tmp_path / "nowhere").exists()
+
+
 # -- files that are no saved run ----------------------------------------------------
 
 def refused(path: Path, match: str) -> str:

@@ -101,3 +101,11 @@ def test_plot_and_diff_of_a_file_that_is_no_run_exit_2_naming_it(runs, tmp_path,
     lines = capsys.readouterr().err.strip().splitlines()
     assert lines == [f"error: {bad} is not a Parquet file (" + lines[0].split(" (", 1)[1]] * 2
     assert not (tmp_path / "bad.png").exists()
+
+
+def test_diff_says_when_a_run_kept_no_parameters(runs, tmp_path, capsys):
+    bare = wb.RunResult.load(runs["ten"])
+    bare.setup = None  # as a control loop run outside a session has it
+    alone = bare.save(tmp_path / "bare")
+    assert main(["diff", str(runs["ten"]), str(alone)]) == 0
+    assert "parameters: not recorded in B" in capsys.readouterr().out

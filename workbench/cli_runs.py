@@ -42,6 +42,8 @@ def cmd_plot(args: argparse.Namespace) -> int:
         raise WorkbenchError(f"-o {out}: is a folder; name the PNG to write")
     if not out.parent.is_dir():
         raise WorkbenchError(f"-o {out}: folder {out.parent} does not exist")
+    if not len(run.trace):
+        raise WorkbenchError(f"{args.run}: the run has no cycle to plot (it never started)")
     fig = run.plot()
     try:
         fig.savefig(out, format="png", dpi=100)
@@ -71,7 +73,8 @@ def compare(a: RunResult, b: RunResult) -> dict[str, Any]:
     """What differed between runs `a` and `b`: parameters (``changed``: path → [a, b],
     ``added``: only in b, ``removed``: only in a; a reference that resolved to a
     changed parameter is not listed again), references that resolved elsewhere,
-    the rest of the setup, and the outcomes (module doc)."""
+    the rest of the setup, and the outcomes (module doc); ``unrecorded`` names
+    the runs (``A``, ``B``) that kept no setup (made outside a session)."""
     pa = a.setup.parameters if a.setup is not None else {}
     pb = b.setup.parameters if b.setup is not None else {}
     ra = a.setup.references if a.setup is not None else {}
@@ -84,17 +87,20 @@ def compare(a: RunResult, b: RunResult) -> dict[str, Any]:
     removed = {p: pa[p] for p in pa if p not in pb}
     retargeted = {p: [ra[p], rb[p]] for p in ra if p in rb and ra[p] != rb[p]}
     setup = {}
-    for key in SETUP:
-        va, vb = (getattr(s, key) if s is not None else None for s in (a.setup, b.setup))
-        if not _same(va, vb):
-            setup[key] = [va, vb]
+    if a.setup is not None and b.setup is not None:  # else `unrecorded` says so
+        for key in SETUP:
+            va, vb = getattr(a.setup, key), getattr(b.setup, key)
+            if not _same(va, vb):
+                setup[key] = [va, vb]
     peak = [r.max_wrench.get("force") for r in (a, b)]
     outcome = {
         "event": [a.event, b.event], "status": [a.status, b.status],
         "sim_time": [a.sim_time, b.sim_time], "peak_force": peak,
         "frames": _apart(a.frames, b.frames), "bodies": _apart(a.bodies, b.bodies),
     }
-    return {"parameters": {"changed": changed, "added": added, "removed": removed},
+    unrecorded = [name for name, r in (("A", a), ("B", b)) if r.setup is None]
+    return {"unrecorded": unrecorded,
+            "parameters": {"changed": changed, "added": added, "removed": removed},
             "references": {"changed": retargeted}, "setup": setup, "outcome": outcome}
 
 
@@ -126,7 +132,10 @@ def _print(report: dict[str, Any]) -> None:
     retargeted = report["references"]["changed"]
     count = sum(len(params[k]) for k in ("changed", "added", "removed")) + len(retargeted)
     print(f"{report['a']} -> {report['b']}")
-    if count:
+    if report["unrecorded"]:
+        print(f"parameters: not recorded in {', '.join(report['unrecorded'])} "
+              "(a run made outside a session)")
+    elif count:
         print(f"parameters ({count} differ):")
         for path, (va, vb) in params["changed"].items():
             print(f"  {path}: {_text(va)} -> {_text(vb)}")

@@ -17,7 +17,8 @@ object: ``format`` (``workbench run``) and ``version`` (`VERSION`; a reader
 refuses newer ones), the outcome (event, status, message, cause, sim_time,
 cycles, wall_time), the events (with their times and skill paths), the final
 frames and bodies (the plant's ground truth), max_wrench, devices, the
-monitors' watches, the robot's description, which columns hold what, and
+monitors' watches, the robot's description, the trace's ``window`` and the
+cycles it had ``dropped`` before its first row, which columns hold what, and
 ``setup`` (`workbench.execution.result.RunSetup`: skill, robot, scene, rate,
 method, perturb, every resolved parameter value, the DSL to run it again).
 ``workbench.recording`` is an ``.npz`` (numpy) holding the replay's frames:
@@ -137,6 +138,9 @@ def write(result: RunResult, path: Path, where: str | None) -> Path:
     out = target(path)
     if out.is_dir():
         raise WorkbenchError(f"cannot save the run to {out}: it is a folder", where)
+    if not out.parent.is_dir():
+        raise WorkbenchError(f"cannot save the run to {out}: folder {out.parent} does not "
+                             "exist", where)
     table, columns = _trace_table(result.trace)
     meta = _metadata(result, columns)
     schema_meta = {META: json.dumps(meta, default=_plain).encode()}
@@ -257,6 +261,7 @@ def _metadata(result: RunResult, columns: dict[str, Any]) -> dict[str, Any]:
         "frames": result.frames, "bodies": result.bodies, "max_wrench": result.max_wrench,
         "devices": result.devices,
         "watches": [dataclasses.asdict(w) for w in trace.watches],
+        "window": getattr(trace, "window", None), "dropped": getattr(trace, "dropped", 0),
         "robot": _description(trace.robot),
         "columns": columns,
         "setup": dataclasses.asdict(setup) if setup is not None else None,
@@ -403,19 +408,29 @@ def _result(table: Any, meta: dict[str, Any]) -> RunResult:
                                              lv["reason"]) for lv in levels[i]])
                     for i in range(n)]
     trace.events = [(float(t), str(p), str(e)) for t, p, e in meta["events"]]
-    trace.watches = [Watch(**w) for w in meta["watches"]]
+    trace.watches = [_made(Watch, w) for w in meta["watches"]]
     robot = meta.get("robot")
     if robot is not None:
-        trace.robot = RobotDescription(**{k: tuple(v) if isinstance(v, list) else v
-                                          for k, v in robot.items()})
+        trace.robot = _made(RobotDescription, {k: tuple(v) if isinstance(v, list) else v
+                                               for k, v in robot.items()})
+    if "window" in meta:  # the trace's window as the run kept it, and the cycles before it
+        trace.window = meta["window"]
+        trace.dropped = int(meta.get("dropped", 0))
     cause = meta.get("cause")
     setup = meta.get("setup")
     return RunResult(
         event=meta["event"], sim_time=float(meta["sim_time"]), cycles=int(meta["cycles"]),
         wall_time=float(meta["wall_time"]), trace=trace, frames=meta["frames"],
         bodies=meta["bodies"], max_wrench=meta["max_wrench"], message=meta["message"],
-        status=meta["status"], cause=Cause(**cause) if cause is not None else None,
-        devices=meta["devices"], setup=RunSetup(**setup) if setup is not None else None)
+        status=meta["status"], cause=_made(Cause, cause) if cause is not None else None,
+        devices=meta["devices"], setup=_made(RunSetup, setup) if setup is not None else None)
+
+
+def _made(cls: type, data: dict[str, Any]) -> Any:
+    """A dataclass from its saved fields: those it no longer has are left out (a file
+    of an older workbench), those it has since added take their defaults."""
+    known = {f.name for f in dataclasses.fields(cls)}
+    return cls(**{k: v for k, v in data.items() if k in known})
 
 
 class StoredOverlay:
