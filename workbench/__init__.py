@@ -43,16 +43,16 @@ def load(*paths: str | Path, core: bool = True, library: bool = False,
 
 def robot_descriptor(name: str) -> Path:
     """The DSL descriptor of a robot in ``robots/``."""
-    path = ROBOTS / name / "robot.xml"
-    if not path.exists():
-        known = sorted(p.parent.name for p in ROBOTS.glob("*/robot.xml"))
+    known = sorted(p.parent.name for p in ROBOTS.glob("*/robot.xml"))
+    path = ROBOTS / str(name) / "robot.xml"
+    if name not in known:  # a name, never a path ('../x', '/tmp/x'): untrusted input
         raise WorkbenchError(f"unknown robot '{name}' (known: {', '.join(known) or 'none'})",
                              caller_place())
     return path
 
 
 __all__ = ["load", "Library", "MujocoRobot", "Parameter", "RunResult", "Session", "Viewer",
-           "WorkbenchError", "diagram", "panel", "robot_descriptor"]
+           "WorkbenchError", "diagram", "panel", "robot_descriptor", "sweep"]
 
 
 def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJoCo
@@ -71,6 +71,9 @@ def __getattr__(name: str):  # noqa: ANN202 - lazy: the model loads without MuJo
     if name == "diagram":  # graphviz only when a diagram is asked for
         from .widgets.diagram import diagram
         return diagram
+    if name == "sweep":  # the package is workbench.sweeps: wb.sweep stays the function
+        from .sweeps import sweep
+        return sweep
     if name == "MujocoRobot":
         from .robot.mujoco_driver import MujocoRobot
         return MujocoRobot

@@ -29,9 +29,9 @@ _API = tuple(str(_PACKAGE / f) for f in (
     "execution/result.py",  # result.replay(viewer), result.save_html(path) forward to viz
     "execution/trace.py", "execution/plots.py", "execution/plots_stack.py",  # names asked for
 )) + (contextlib.__file__,)
-# The viewer's and the widgets' modules are API as a whole (Viewer, its server, publisher,
-# recording; the panel, the diagram).
-_API_FOLDERS = tuple(str(_PACKAGE / f) + os.sep for f in ("viz", "widgets"))
+# The viewer's, the widgets' and the sweeps' modules are API as a whole (Viewer, its server,
+# publisher, recording; the panel, the diagram; wb.sweep and its result).
+_API_FOLDERS = tuple(str(_PACKAGE / f) + os.sep for f in ("viz", "widgets", "sweeps"))
 # Installed libraries and the standard library: never the user's own line.
 _LIBRARIES = tuple(sorted({os.path.join(sysconfig.get_paths()[k], "") for k in
                            ("stdlib", "platstdlib", "purelib", "platlib")}))
