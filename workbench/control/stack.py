@@ -149,14 +149,16 @@ class Stack:
         self._qpos = tree.data.qpos
         self._qpos_index = tree.qpos_index
         self._bounds = np.zeros((2, n))  # rows: lower, upper (views below, filled in place)
-        # rows: _RESYNC - |commanded - q|, then the distances to the upper and the lower
-        # limit (later speeds): one reduction tells whether a cycle is a usual one
-        self._checks = np.zeros((3, n))
+        # rows: _RESYNC - |commanded - q|, then the distances to the upper limit (twice)
+        # and to the lower one (twice) over a dt²/2, later speeds: one reduction tells
+        # whether a cycle is usual, and every operation after it has operands of one shape
+        # (a broadcast operand or a scalar costs a ufunc call up to twice as much)
+        self._checks = np.zeros((5, n))
         self._gap = self._checks[0]
         self._distance = self._checks[1:]
-        self._rows = (self._distance[0], self._distance[1])
-        self._ones = np.ones((2, n))
-        self._cached: tuple[Any, ...] = (None, None, None)  # what the constants are for
+        self._rows = (self._distance[:2], self._distance[2:])
+        self._ones = np.ones((4, n))
+        self._cached: tuple[Any, ...] = (None,) * 5  # what the constants are for
         self._constants_now: tuple[np.ndarray, ...] = ()
         self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
         self._names: list[tuple[str, ...]] = []
@@ -214,59 +216,65 @@ class Stack:
         once, against constants made once per period, and the clips that cannot
         bind there are left out: the same values as `_braking_bounds_outside`, in a
         third of its operations."""
-        step, step_pm, minus, half, limit = self._constants(dt)
+        a, v = self.acceleration_limit, self.velocity_limit
+        cached = self._cached  # the constants' period and limits (the same arrays)
+        if (cached[0] != dt or cached[1] is not a or cached[2] is not v
+                or cached[3] is not self.upper or cached[4] is not self.lower):
+            self._constants(dt)
+        step, step_pm, minus, half_pm, limit, limits, resync = self._constants_now
         c = self.commanded
         gap = self._gap
-        d = self._distance
-        d_up, d_lo = self._rows
+        x = self._distance  # rows: distances to the upper, upper, lower, lower limit / (a dt²/2)
+        x_up, x_lo = self._rows
         if c is not None:
             np.subtract(c, q, out=gap)
             np.abs(gap, out=gap)
-            np.subtract(_RESYNC, gap, out=gap)  # < 0 exactly where |c - q| > _RESYNC
-            np.subtract(self.upper, c, out=d_up)
-            np.subtract(c, self.lower, out=d_lo)
+            np.subtract(resync, gap, out=gap)  # < 0 exactly where |c - q| > _RESYNC
+            # (upper - c, lower - c) / (a dt²/2, -a dt²/2): (upper - c, c - lower) / (a dt²/2)
+            # exactly (a negated difference and quotient are exact), >= 0 within the limits
+            np.subtract(limits, c, out=x)
+            np.divide(x, half_pm, out=x)
             usual = _smallest(self._checks, None) >= 0.0  # NaN: not usual
         if c is None or not usual:
             if c is None or _smallest(gap) < 0.0:
                 c = self.commanded = q.copy()  # start, or the servo lost its target
-                np.subtract(self.upper, c, out=d_up)
-                np.subtract(c, self.lower, out=d_lo)
-            if _smallest(d, None) < 0.0:  # past a limit
+                np.subtract(limits, c, out=x)
+                np.divide(x, half_pm, out=x)
+            if _smallest(x, None) < 0.0:  # past a limit
                 self._braking_bounds_outside(c, step, dt)
                 return
         # braking distance (see _braking_bounds_outside): v <= a dt (sqrt(1 + 2 d / (a dt²))
         # - 1), with 2 d / (a dt²) as d / (a dt² / 2): exactly the same value
         ones = self._ones
-        np.divide(d, half, out=d)
-        np.add(d, ones, out=d)
-        np.sqrt(d, out=d)
-        np.subtract(d, ones, out=d)
-        np.multiply(d, minus, out=d)
-        np.maximum(d, limit, out=d)  # rows: -hi (max(-v, -x) is -min(v, x)), lo
-        np.negative(d_up, out=d_up)
+        np.add(x, ones, out=x)
+        np.sqrt(x, out=x)
+        np.subtract(x, ones, out=x)
+        np.multiply(x, minus, out=x)
+        np.maximum(x, limit, out=x)  # rows: -hi, -hi (max(-v, -x) is -min(v, x)), lo, lo
+        np.negative(x_up, out=x_up)
         # no velocity step larger than a·dt, within the position bounds
         bounds = self._bounds
         np.add(self.previous, step_pm, out=bounds)
-        np.maximum(bounds, d_lo, out=bounds)
-        np.minimum(bounds, d_up, out=bounds)
+        np.maximum(bounds, x_lo, out=bounds)
+        np.minimum(bounds, x_up, out=bounds)
 
-    def _constants(self, dt: float) -> tuple[np.ndarray, ...]:
-        """For `_braking_bounds` at period `dt`: a dt, the rows (-a dt, a dt), (-a dt,
-        -a dt), (a dt² / 2, a dt² / 2) and (-v, -v) of the velocity limit; made again
-        when `dt` or a limit array changes (the limits are read-only: a new array is a
-        change)."""
-        cached = self._cached
+    def _constants(self, dt: float) -> None:
+        """For `_braking_bounds` at period `dt`: a dt, the rows (-a dt, a dt), -a dt,
+        (a dt² / 2, -a dt² / 2), -v of the velocity limit, (upper, lower) of the position
+        limits (each row twice but the first) and _RESYNC's; made again when `dt` or a
+        limit array changes (the limits are read-only: a new array is a change)."""
         a, v = self.acceleration_limit, self.velocity_limit
         assert a is not None
-        if cached[0] != dt or cached[1] is not a or cached[2] is not v:
-            step = a * dt
-            step_pm = np.stack((-step, step))
-            minus = np.stack((-step, -step))
-            half = np.stack((step * (dt * 0.5),) * 2)
-            limit = np.stack((-v, -v))
-            self._cached = (dt, a, v)
-            self._constants_now = (step, step_pm, minus, half, limit)
-        return self._constants_now
+        step = a * dt
+        step_pm = np.stack((-step, step))
+        minus = np.stack((-step,) * 4)
+        half = step * (dt * 0.5)
+        half_pm = np.stack((half, half, -half, -half))
+        limit = np.stack((-v,) * 4)
+        limits = np.stack((self.upper, self.upper, self.lower, self.lower))
+        self._cached = (dt, a, v, self.upper, self.lower)
+        self._constants_now = (step, step_pm, minus, half_pm, limit, limits,
+                               np.full(len(v), _RESYNC))
 
     def _braking_bounds_outside(self, q: np.ndarray, step: np.ndarray, dt: float) -> None:
         """`_braking_bounds` at the commanded position `q`, past a limit."""
