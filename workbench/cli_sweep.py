@@ -84,7 +84,7 @@ def _client(address: str) -> Any:
     from distributed import Client
 
     try:
-        return Client(address, timeout=10)
+        return Client(address, timeout=5)  # a scheduler that is up answers at once
     except (OSError, TimeoutError, ValueError) as err:
         raise WorkbenchError(f"--scheduler {address}: cannot connect ({err})") from None
 
