@@ -66,18 +66,27 @@ class ForceController(Controller):
         self.gain = self.arguments["gain"]
         self.deadband = self.arguments["deadband"]
         self.max_velocity = self.arguments["max_velocity"]
+        self._operands: tuple[Any, ...] = (None,)
 
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
+        # gain and bounds as arrays (a ufunc converts a scalar operand every call), made
+        # again when the gain, the bound or the size changes
+        key = (self.gain, self.max_velocity, out.shape)
+        operands = self._operands
+        if operands[0] != key:
+            operands = self._operands = (key, np.full(out.shape, self.gain),
+                                         np.full(out.shape, -self.max_velocity),
+                                         np.full(out.shape, self.max_velocity))
         if self.deadband == 0.0:  # sign(e) * max(|e| - 0, 0) is e itself, exactly
-            np.multiply(error, self.gain, out=out)
+            np.multiply(error, operands[1], out=out)
         else:
             np.abs(error, out=out)
             out -= self.deadband
             np.maximum(out, 0.0, out=out)
             out *= np.sign(error)
-            out *= self.gain
-        np.maximum(out, -self.max_velocity, out=out)  # np.clip, without its wrapper
-        np.minimum(out, self.max_velocity, out=out)
+            out *= operands[1]
+        np.maximum(out, operands[2], out=out)  # np.clip, without its wrapper
+        np.minimum(out, operands[3], out=out)
 
     def __repr__(self) -> str:
         return (f"ForceController(gain={self.gain}, deadband={self.deadband}, "
