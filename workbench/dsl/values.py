@@ -9,6 +9,7 @@ native is checked and taken as is.
 from __future__ import annotations
 
 import math
+import reprlib
 from typing import Any
 
 SCALARS = ("string", "float", "int", "bool")
@@ -21,6 +22,22 @@ Native = str | float | int | bool | list
 
 class ValueError_(Exception):
     """A value that does not fit its kind (wrapped into WorkbenchError by callers)."""
+
+
+_SHOW = reprlib.Repr()
+_SHOW.maxstring = _SHOW.maxother = _SHOW.maxlong = 40
+_SHOW.maxlist = _SHOW.maxtuple = 4
+
+
+def show(value: Any) -> str:
+    """A value as a message quotes it: short (a 20,000-character text, a list of 10,000),
+    and never raising (``repr`` of an int beyond 4,300 digits does)."""
+    if isinstance(value, str):
+        return repr(value if len(value) <= 40 else value[:37] + "...")
+    try:
+        return _SHOW.repr(value)
+    except ValueError:  # an int too long for Python to write out, inside a container
+        return f"<{type(value).__name__}>"
 
 
 def is_basic(kind: str) -> bool:
@@ -38,22 +55,22 @@ def _parse_scalar(scalar: str, text: str) -> str | float | int | bool:
         try:
             value = float(text)
         except ValueError:
-            raise ValueError_(f"'{text}' is not a float") from None
+            raise ValueError_(f"{show(text)} is not a float") from None
         if math.isnan(value):
-            raise ValueError_(f"'{text}' is not a number")
+            raise ValueError_(f"{show(text)} is not a number")
         return value
     if scalar == "int":
         try:
             return int(text)
         except ValueError:
-            raise ValueError_(f"'{text}' is not an int") from None
+            raise ValueError_(f"{show(text)} is not an int") from None
     if scalar == "bool":
         low = text.lower()
         if low in ("true", "1"):
             return True
         if low in ("false", "0"):
             return False
-        raise ValueError_(f"'{text}' is not a bool (true/false or 1/0)")
+        raise ValueError_(f"{show(text)} is not a bool (true/false or 1/0)")
     raise ValueError_(f"unknown kind {scalar}")
 
 
@@ -69,43 +86,47 @@ def parse_text(kind: str, text: str) -> Native:
 
 
 def _coerce_scalar(scalar: str, value: Any) -> str | float | int | bool:
+    if hasattr(value, "tolist"):  # a numpy scalar (or array): its Python native
+        value = value.tolist()
     if isinstance(value, str):
         return _parse_scalar(scalar, value.strip())
     if scalar == "string":
-        raise ValueError_(f"{value!r} is not a string")
+        raise ValueError_(f"{show(value)} is not a string")
     if scalar == "bool":
         if isinstance(value, bool):
             return value
-        raise ValueError_(f"{value!r} is not a bool")
+        raise ValueError_(f"{show(value)} is not a bool")
     if isinstance(value, bool):
-        raise ValueError_(f"{value!r} is not a {scalar}")
+        raise ValueError_(f"{show(value)} is not a {scalar}")
     if scalar == "int":
         if isinstance(value, int) or (hasattr(value, "__index__")):
             return int(value)
         if isinstance(value, float) and value.is_integer():
             return int(value)
-        raise ValueError_(f"{value!r} is not an int")
+        raise ValueError_(f"{show(value)} is not an int")
     if scalar == "float":
         try:
             out = float(value)
+        except OverflowError:  # an int beyond 1.8e308
+            raise ValueError_(f"{show(value)} is too large for a float") from None
         except (TypeError, ValueError):
-            raise ValueError_(f"{value!r} is not a float") from None
+            raise ValueError_(f"{show(value)} is not a float") from None
         if math.isnan(out):
-            raise ValueError_(f"{value!r} is not a number")
+            raise ValueError_(f"{show(value)} is not a number")
         return out
     raise ValueError_(f"unknown kind {scalar}")
 
 
 def coerce(kind: str, value: Any) -> Native:
     """A value given in Python (native or DSL text) to the native of `kind`."""
+    if hasattr(value, "tolist"):  # numpy: an array is a list, a numpy scalar a scalar
+        value = value.tolist()
     if isinstance(value, str):
         return parse_text(kind, value)
     if kind.endswith("_csv"):
         scalar = scalar_of(kind)
-        if not isinstance(value, list | tuple) and not hasattr(value, "tolist"):
+        if not isinstance(value, list | tuple):
             return [_coerce_scalar(scalar, value)]
-        if hasattr(value, "tolist"):
-            value = value.tolist()
         return [_coerce_scalar(scalar, v) for v in value]
     return _coerce_scalar(kind, value)
 

@@ -19,6 +19,7 @@ from typing import Any
 from ..caller import caller_place as _caller
 from ..dsl.node import PRIMITIVE, Node
 from ..dsl.reader import read_file
+from ..dsl.values import show
 from ..dsl.writer import library_to_xml
 from ..errors import WorkbenchError
 from .edits import Editor
@@ -51,6 +52,9 @@ class Library:
 
     # ----------------------------------------------------------------- names
     def __getitem__(self, name: str) -> Parameter:
+        if not isinstance(name, str):  # lib[0], lib[None]
+            raise WorkbenchError(f"a parameter is named by a string, not {show(name)}",
+                                 _caller())
         if "." in name or "[" in name:
             head, *rest = split_path(name)
             view = self[str(head)]

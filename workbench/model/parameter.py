@@ -22,11 +22,12 @@ of the same id, which is then reached by item (``p["value"]``).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from typing import Any
 
 from ..caller import caller_place as _caller
-from ..dsl.values import is_basic
+from ..dsl.values import is_basic, show
 from ..dsl.writer import node_to_xml
 from ..errors import WorkbenchError
 from .provenance import Change, Explanation
@@ -70,6 +71,9 @@ class Parameter(View):
         return isinstance(key, str | int) and self.get(key) is not None
 
     def __getitem__(self, key: Key) -> Parameter:
+        if not isinstance(key, str | int):  # p[None], p[[0]], p[1.5]
+            raise WorkbenchError(f"'{self.path}': a child is named by its id or list "
+                                 f"position, not {show(key)}", _caller())
         if isinstance(key, str) and "." in key:
             node: Parameter = self
             for part in split_path(key):
@@ -96,7 +100,11 @@ class Parameter(View):
             if name == "value":
                 self.library.assign(self, new)
                 return
-            raise AttributeError(f"'{name}' is read-only; a child named '{name}' is p['{name}']")
+            if name.startswith("_"):
+                raise AttributeError(name)
+            # an edit that cannot be made, as any other: at the caller's line
+            raise WorkbenchError(f"'{name}' is read-only; a child named '{name}' is "
+                                 f"p['{name}']", _caller())
         self.child(name).value = new
 
     def __dir__(self) -> list[str]:
@@ -152,16 +160,26 @@ class Parameter(View):
 _API = frozenset(name for name in dir(Parameter) if not name.startswith("_"))
 
 
+# One dotted part of a path: an id, then list positions (``skills[0]``, ``[0]`` after a dot).
+_PART = re.compile(r"([^\[\]]*)((?:\[[+-]?\d+\])*)")
+
+
 def split_path(path: str) -> list[Key]:
-    """``skills[0].offsets`` → ``["skills", 0, "offsets"]``."""
+    """``skills[0].offsets`` → ``["skills", 0, "offsets"]``; a malformed path (an empty
+    part, ``[x]``, an unclosed bracket) is an error at the caller's line."""
     out: list[Key] = []
     for part in path.split("."):
-        while "[" in part:
-            head, _, rest = part.partition("[")
-            if head:
-                out.append(head)
-            idx, _, part = rest.partition("]")
-            out.append(int(idx))
-        if part:
-            out.append(part)
+        m = _PART.fullmatch(part)
+        if m is None or not (m.group(1) or (m.group(2) and out)):
+            raise WorkbenchError(f"{show(path)} is not a path (ids joined by dots, list "
+                                 "positions in brackets: 'skills[0].offsets')", _caller())
+        if m.group(1):
+            out.append(m.group(1))
+        for index in m.group(2)[1:-1].split("]["):
+            if index:
+                try:
+                    out.append(int(index))
+                except ValueError:  # more digits than Python reads (4,300)
+                    raise WorkbenchError(f"{show(path)}: no list has that many items",
+                                         _caller()) from None
     return out

@@ -1,0 +1,124 @@
+"""The crashes the fuzz tests found (`test_fuzz_files.py`, `test_fuzz_edits.py`), each
+pinned: a WorkbenchError at the caller's line (or the file's line), and nothing changed."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import workbench as wb
+from tests.conftest import DATA
+
+HERE = os.path.relpath(__file__)
+
+
+@pytest.fixture(scope="module")
+def lib() -> wb.Library:
+    return wb.load(DATA / "listings.xml")
+
+
+def _line(err: pytest.ExceptionInfo[wb.WorkbenchError]) -> str:
+    """file:line of the test's own statement that raised."""
+    entry = next(e for e in err.traceback if os.path.relpath(str(e.path)) == HERE)
+    return f"{HERE}:{entry.lineno + 1}"
+
+
+@pytest.mark.parametrize("path", [".", "", "my_lin_motion..axes", "my_approach.skills[x]",
+                                  "my_approach.skills[0", "my_approach.skills]",
+                                  "my_approach.skills[0]]", "my_approach." + "[0]",
+                                  "my_approach.skills[" + "9" * 5000 + "]"])
+def test_a_malformed_path_is_an_error_at_the_callers_line(lib: wb.Library, path: str) -> None:
+    before = lib.export()
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib[path] = 1.0
+    assert err.value.where == _line(err)
+    assert "not a path" in err.value.message or "that many items" in err.value.message \
+        or "unknown parameter" in err.value.message or "has no" in err.value.message
+    assert lib.export() == before
+
+
+def test_a_path_with_brackets_or_dots_in_the_wrong_place_names_the_path(
+        lib: wb.Library) -> None:
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["my_approach.skills[x].tool"]  # noqa: B018
+    assert err.value.message.startswith("'my_approach.skills[x].tool' is not a path")
+    assert err.value.where == _line(err)
+
+
+@pytest.mark.parametrize("key", [0, None, 1.5, ("a",)])
+def test_a_library_is_indexed_by_a_name_and_anything_else_is_an_error_at_the_callers_line(
+        lib: wb.Library, key: object) -> None:
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib[key] = 1.0  # type: ignore[index]
+    assert err.value.message.startswith("a parameter is named by a string")
+    assert err.value.where == _line(err)
+
+
+@pytest.mark.parametrize("key", [None, [0], 1.5, {"a": 1}])
+def test_a_child_is_named_by_an_id_or_a_position_and_anything_else_is_an_error(
+        lib: wb.Library, key: object) -> None:
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["my_approach"]["skills"][key] = 1.0  # type: ignore[index]
+    assert err.value.message.startswith("'my_approach.skills': a child is named by its id")
+    assert err.value.where == _line(err)
+
+
+def test_an_int_beyond_the_range_of_floats_is_refused_for_a_float(lib: wb.Library) -> None:
+    before = lib.export()
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["my_lin_motion"].offsets = 10**400
+    assert "is too large for a float" in err.value.message
+    assert err.value.where == _line(err)
+    with pytest.raises(wb.WorkbenchError):
+        lib["lin_motion.monitors.monitor.errors"] = [1.0, 10**309]
+    assert lib.export() == before
+
+
+def test_numpy_values_are_taken_as_their_python_natives(lib: wb.Library) -> None:
+    with lib.temporary({"my_lin_motion.offsets": np.float32(0.5)}):
+        assert lib["my_lin_motion.offsets"].value == [0.5]
+    with lib.temporary({"lin_motion.monitors.monitor.samples": np.int64(7)}):
+        assert lib["lin_motion.monitors.monitor.samples"].value == 7
+    with lib.temporary({"my_lin_motion.offsets": np.array([0.1, 0.2])}):
+        assert lib["my_lin_motion.offsets"].value == [0.1, 0.2]
+    flags = wb.load().clone("flags", "bool_csv")
+    flags.value = [np.bool_(True), False]  # numpy's bools are not Python's
+    assert flags.value == [True, False]
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["my_lin_motion"].offsets = np.float64("nan")
+    assert "is not a number" in err.value.message
+    assert err.value.where == _line(err)
+
+
+def test_a_huge_int_given_for_a_string_is_refused_with_a_short_message(
+        lib: wb.Library) -> None:
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["lin_motion.monitors.monitor.event"] = 10**5000  # its repr would raise
+    assert err.value.where == _line(err)
+    assert "is not a string" in err.value.message and len(err.value.message) < 200
+    with pytest.raises(wb.WorkbenchError) as listed:
+        lib["lin_motion.monitors.monitor.coordinates"] = [10**5000]
+    assert "is not a string" in listed.value.message
+
+
+def test_a_long_wrong_text_in_a_file_is_quoted_short(tmp_path: Path) -> None:
+    bad = tmp_path / "long.xml"
+    bad.write_text('<library>\n  <clone id="x" prototype="float">' + "y" * 20_000
+                   + "</clone>\n</library>\n")
+    with pytest.raises(wb.WorkbenchError) as err:
+        wb.load(bad)
+    assert err.value.where == f"{wb.dsl.reader.display_path(bad)}:2"
+    assert "is not a float" in err.value.message and len(err.value.message) < 200
+
+
+def test_assigning_to_a_read_only_name_is_an_error_at_the_callers_line(
+        lib: wb.Library) -> None:
+    before = lib.export()
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["my_lin_motion"].meta = "x"
+    assert err.value.message == "'meta' is read-only; a child named 'meta' is p['meta']"
+    assert err.value.where == _line(err)
+    assert lib.export() == before
