@@ -1,0 +1,78 @@
+"""W003 and W004: a statechart's events and transitions, read with `events.chart`.
+
+- W003, an event a state ends with that no transition handles, in a
+  statechart that writes its ends as outcomes (some transition has an
+  ``outcome``): the statechart then ends with that event at that state. Only
+  ``succeeded`` and events a transition handles for another state are
+  warned about: a failure event nothing in the statechart names (the
+  library's ``grasp_failed``) passes on as the statechart's own event by
+  design (DESIGN §7).
+- W004, a transition that can never fire: its source state never ends with
+  its event, its source state is never reached, or an earlier transition of
+  the same state and event is taken instead.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ..coordination.events import SUCCEEDED
+from ..model import Parameter
+from .context import Context, Warning_
+from .events import Chart, chart, kind
+
+
+def _charts(ctx: Context) -> Iterator[Chart]:
+    seen: set[str] = set()
+    for top in ctx.skills():
+        for skill in ctx.skill_tree(top):
+            if kind(skill) == "statechart_skill" and skill.path not in seen:
+                seen.add(skill.path)
+                yield chart(skill, ctx.events)
+
+
+def unhandled(ctx: Context) -> Iterator[Warning_]:
+    for found in _charts(ctx):
+        if not any(t.outcome is not None for t in found.transitions):
+            continue
+        for name, events in found.reached.items():
+            handled = {t.event for t in found.transitions if t.source == name}
+            elsewhere = {t.event for t in found.transitions if t.source != name}
+            for event in sorted((events or frozenset()) - handled):
+                if event == SUCCEEDED or event in elsewhere:
+                    state = found.states[name]
+                    yield Warning_(
+                        "W003", f"{state.path} ends with '{event}', which no transition of "
+                        f"the statechart {found.skill.path} handles: the statechart ends "
+                        f"with '{event}' there instead of an outcome", _where(state))
+
+
+def never_fire(ctx: Context) -> Iterator[Warning_]:
+    for found in _charts(ctx):
+        for t in found.transitions:
+            if t.source not in found.reached:
+                why = f"its state '{t.source}' is never reached"
+            elif t.shadowed:
+                why = (f"an earlier transition of '{t.source}' on '{t.event}' is taken "
+                       "instead")
+            else:
+                events = found.reached[t.source]
+                if events is None or t.event in events:
+                    continue
+                raised = ", ".join(sorted(events)) or "nothing: it never ends"
+                why = f"'{t.source}' never ends with '{t.event}' (it ends with {raised})"
+            yield Warning_("W004", f"{t.param.path} (on '{t.event}') can never fire: {why}",
+                           _event_where(t.param))
+
+
+def _where(param: Parameter) -> str | None:
+    return param.where
+
+
+def _event_where(t: Parameter) -> str | None:
+    """The line of the transition's event, where written; else the transition's."""
+    if "event" in t:
+        source = t["event"].explain().source
+        if source is not None and source.where:
+            return source.where
+    return t.where
