@@ -1,0 +1,17 @@
+<library>
+  <!-- W002: the sequence waits for `stay`, a tracking skill without a monitor -->
+  <clone id="never_ends" prototype="sequence_skill">
+    <member id="skills">
+      <clone id="up" prototype="lin_motion">
+        <member id="tool">grip_point</member>
+        <member id="target">component_1</member>
+        <member id="axes">z</member>
+        <member id="offsets">0.1</member>
+      </clone>
+      <clone id="stay" prototype="cartesian_tracking">
+        <member id="tool">grip_point</member>
+        <member id="target">component_1</member>
+      </clone>
+    </member>
+  </clone>
+</library>

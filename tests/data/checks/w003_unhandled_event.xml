@@ -1,0 +1,29 @@
+<library>
+  <!-- W003: the statechart's ends are outcomes, but `again`'s succeeded has no transition -->
+  <clone id="forgets_a_transition" prototype="statechart_skill">
+    <member id="skills">
+      <clone id="wait" prototype="idle_duration">
+        <member id="duration">0.1</member>
+        <member id="monitors">
+          <clone id="late" prototype="duration_monitor">
+            <member id="duration">5.0</member>
+            <member id="event">late</member>
+          </clone>
+        </member>
+        <member id="transitions">
+          <clone prototype="transition">
+            <member id="event">succeeded</member>
+            <member id="target">again</member>
+          </clone>
+          <clone prototype="transition">
+            <member id="event">late</member>
+            <member id="outcome">too_late</member>
+          </clone>
+        </member>
+      </clone>
+      <clone id="again" prototype="idle_duration">
+        <member id="duration">0.1</member>
+      </clone>
+    </member>
+  </clone>
+</library>

@@ -1,0 +1,11 @@
+<library>
+  <!-- W008: `speed` is declared but nothing reads it; `spare_height` neither -->
+  <clone id="unused_speed" prototype="lin_motion">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="axes">z</member>
+    <member id="offsets">0.1</member>
+    <clone id="speed" prototype="float">0.1</clone>
+  </clone>
+  <clone id="spare_height" prototype="float">0.2</clone>
+</library>

@@ -1,0 +1,9 @@
+<library>
+  <!-- W009: three velocities for the two axes x, y -->
+  <clone id="three_for_two" prototype="cartesian_velocity">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="axes">x, y</member>
+    <member id="velocity">0.01, 0.02, 0.03</member>
+  </clone>
+</library>

@@ -1,0 +1,149 @@
+"""`workbench check`'s warnings (issue 13): each code raised by a skill written to trip
+it, at the offending element's file:line; none on the shipped library, with each
+application in its scene; --strict, --explain and the allowed packages."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import DATA
+from workbench import instantiate
+from workbench.checks import CODES
+from workbench.cli import main
+
+CHECKS = DATA / "checks"
+APPLICATIONS = {"pick_and_place": "tabletop", "peg_in_hole": "peg_in_hole",
+                "top_hat_rail": "top_hat_rail", "screwdriving": "screwdriving"}
+
+
+def check(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = main(["check", *args])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def shown(path: Path) -> str:
+    """A file's name as the messages give it (relative to the working folder, if in it)."""
+    return str(path.relative_to(Path.cwd())) if path.is_relative_to(Path.cwd()) else str(path)
+
+
+def codes(err: str) -> list[str]:
+    return re.findall(r"warning: (W\d{3}):", err)
+
+
+# (file, extra arguments, the code, the line of the offending element)
+TRIPS = [
+    ("w002_never_ends.xml", [], "W002", 11),         # the monitor-less sub-skill waited for
+    ("w003_unhandled_event.xml", [], "W003", 24),    # the state whose succeeded is unhandled
+    ("w004_never_fires.xml", [], "W004", 9),         # the transition's misspelt event
+    ("w005_same_priority.xml", [], "W005", 9),       # the second task on z
+    ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", 5),  # target hole
+    ("w007_no_gain.xml", [], "W007", 11),            # gain 0
+    ("w008_unread.xml", [], "W008", 8),              # the skill's speed nobody reads
+    ("w009_csv_length.xml", [], "W009", 7),          # three velocities, two axes
+]
+
+
+@pytest.mark.parametrize(("file", "extra", "code", "line"), TRIPS,
+                         ids=[t[2] for t in TRIPS])
+def test_each_warning_code_is_raised_at_the_offending_line_by_a_skill_written_to_trip_it(
+        capsys: pytest.CaptureFixture[str], file: str, extra: list[str], code: str,
+        line: int) -> None:
+    path = CHECKS / file
+    status, out, err = check(capsys, str(path), *extra)
+    assert status == 0, err
+    assert f"{shown(path)}:{line}: warning: {code}: " in err, err
+    assert set(codes(err)) == {code}, err  # the file trips its own code only
+    assert out.strip().endswith(f"{len(codes(err))} warnings")
+
+
+def test_a_never_ending_skill_is_named_with_what_it_waits_for(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    _, _, err = check(capsys, str(CHECKS / "w002_never_ends.xml"))
+    assert "never_ends can never end: never_ends.skills.stay has no monitor" in err
+    assert "(the sequence never_ends waits for it)" in err
+
+
+def test_the_unread_top_level_value_is_warned_about_too(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    path = CHECKS / "w008_unread.xml"
+    _, _, err = check(capsys, str(path))
+    assert f"{shown(path)}:10: warning: W008: spare_height (float) is defined but nothing " \
+        "references it" in err
+
+
+def test_the_shipped_library_raises_no_warning(capsys: pytest.CaptureFixture[str]) -> None:
+    status, out, err = check(capsys, "skills")
+    assert status == 0 and err == ""
+    assert out.startswith("ok: ") and "warnings" not in out
+
+
+@pytest.mark.parametrize(("application", "scene"), APPLICATIONS.items())
+def test_each_application_in_its_scene_raises_no_warning(
+        capsys: pytest.CaptureFixture[str], application: str, scene: str) -> None:
+    status, out, err = check(capsys, f"skills/applications/{application}.xml", "--scene",
+                             scene, "--strict")
+    assert status == 0 and err == "", err
+    assert f"scene {scene}" in out
+
+
+def test_an_application_in_another_scene_is_told_which_frames_are_missing(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    _, _, err = check(capsys, "skills/applications/peg_in_hole.xml", "--scene", "tabletop")
+    assert codes(err) and set(codes(err)) == {"W006"}
+    assert "scene 'tabletop' has no frame 'hole'" in err
+
+
+def test_warnings_are_only_for_the_files_given(capsys: pytest.CaptureFixture[str]) -> None:
+    # the library's own never-ending prototypes (hold_pose) and templates are not the user's
+    status, _, err = check(capsys, str(DATA / "usage.xml"))
+    assert status == 0 and err == ""
+
+
+def test_strict_prints_every_warning_and_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
+    path = str(CHECKS / "w008_unread.xml")
+    status, _, err = check(capsys, path, "--strict")
+    assert status == 2
+    assert codes(err) == ["W008", "W008"]
+    clean, _, _ = check(capsys, str(DATA / "usage.xml"), "--strict")
+    assert clean == 0
+
+
+@pytest.mark.parametrize("code", list(CODES))
+def test_explain_says_what_a_code_means_why_it_matters_and_how_to_fix_it(
+        capsys: pytest.CaptureFixture[str], code: str) -> None:
+    status, out, _ = check(capsys, "--explain", code.lower())
+    assert status == 0
+    assert out.startswith(f"{code}: ")
+    for part in ("What it means: ", "Why it matters: ", "How to fix it: "):
+        assert part in out
+
+
+def test_explain_of_an_unknown_code_exits_2_listing_the_known_ones(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    status, _, err = check(capsys, "--explain", "W999")
+    assert status == 2
+    assert err.strip() == ("error: --explain: unknown warning code 'W999' (known: "
+                           + ", ".join(f"W00{i}" for i in range(1, 10)) + ")")
+
+
+def test_the_output_names_the_allowed_implementation_packages(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    _, out, _ = check(capsys, str(DATA / "usage.xml"))
+    assert "implementations allowed from component_library, workbench" in out
+    with instantiate.allowing_package("my_company.monitors"):
+        _, out, _ = check(capsys, str(DATA / "usage.xml"))
+    assert "my_company.monitors" in out
+
+
+def test_an_unknown_scene_is_an_error(capsys: pytest.CaptureFixture[str]) -> None:
+    status, _, err = check(capsys, str(DATA / "usage.xml"), "--scene", "moon")
+    assert status == 2 and "--scene: unknown scene 'moon'" in err
+
+
+def test_every_code_but_w001_has_its_trip_file() -> None:
+    assert sorted(p.name[:4] for p in CHECKS.glob("*.xml")) == \
+        [c.lower() for c in CODES if c != "W001"]
