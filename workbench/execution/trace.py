@@ -14,6 +14,13 @@ A `Watch` is a monitor that compares something to a threshold, as the plots
 draw it: a ``threshold_monitor`` (what it measures is recorded each cycle
 while its skill runs, ``measured[i]``) or a ``control_error_monitor`` (one
 watch per coordinate, on its skill's task errors).
+
+A long run keeps a window: the last `Trace.window` cycles (`WINDOW`, 10,000 by
+default: 40 s at 250 Hz; None keeps them all), so that memory and the time a
+cycle takes stay flat however long it runs. Older cycles are dropped a tenth
+of the window at a time (one at a time would move the whole window every
+cycle), so up to a tenth more is kept; `Trace.dropped` counts them, and row
+``i`` is cycle ``dropped + i`` of the run. The events are kept in full.
 """
 
 from __future__ import annotations
@@ -26,6 +33,9 @@ import numpy as np
 
 from ..caller import caller_place
 from ..errors import WorkbenchError
+
+WINDOW = 10_000
+"""The cycles a trace keeps by default (module doc): about 2 kB each with the solve."""
 
 
 @dataclass(frozen=True)
@@ -70,7 +80,11 @@ class Trace:
     each task's errors, what threshold monitors measured, the solve (`levels(i)`:
     the priority stack's report), and the events raised (``(time, skill path,
     event)``). ``robot`` is the robot's description (joint names, limits) and
-    ``watches`` the monitors with thresholds the run's skills held."""
+    ``watches`` the monitors with thresholds the run's skills held.
+
+    The per-cycle lists hold the last ``window`` cycles (module doc; settable at
+    any time, it applies from the next cycle on); ``dropped`` counts those left
+    out before them. ``events`` and ``watches`` are kept in full."""
 
     time: list[float] = field(default_factory=list)
     path: list[str] = field(default_factory=list)
@@ -86,6 +100,15 @@ class Trace:
     watches: list[Watch] = field(default_factory=list)
     robot: Any = None
     """The `workbench.robot.RobotDescription` of the run (None if not known)."""
+    window: int | None = WINDOW
+    """The last cycles kept (None: all); a whole number, 1 or more."""
+    dropped: int = 0
+    """Cycles dropped from the front: row ``i`` is cycle ``dropped + i`` of the run."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "window":  # refused where it is set, not cycles later in append
+            value = _checked_window(value)
+        object.__setattr__(self, name, value)
 
     def append(self, time: float, path: str, q: np.ndarray, qdot: np.ndarray,
                wrench: np.ndarray, errors: dict[str, dict[str, float]], solve: Any,
@@ -101,6 +124,16 @@ class Trace:
         self.errors.append(errors)
         self.solves.append(solve)
         self.measured.append(measured if measured is not None else {})
+        window = self.window
+        if window is not None and len(self.time) >= window + max(window // 10, 1):
+            self._drop(len(self.time) - window)
+
+    def _drop(self, n: int) -> None:
+        """Leave out the oldest `n` cycles (their rows of every per-cycle list)."""
+        for rows in (self.time, self.path, self.q, self.qdot, self.wrench, self.errors,
+                     self.solves, self.measured):
+            del rows[:n]
+        self.dropped += n
 
     def watch(self, found: Iterable[Watch]) -> None:
         """Keep the watches not seen yet (a skill started again adds nothing)."""
@@ -116,7 +149,20 @@ class Trace:
         return self.solves[i].levels
 
     def __len__(self) -> int:
+        """The cycles kept (``dropped`` more ran before them)."""
         return len(self.time)
+
+    @property
+    def cycles(self) -> int:
+        """The cycles recorded in all: those kept and those dropped."""
+        return self.dropped + len(self.time)
+
+    def kept(self) -> str:
+        """What a title says of the window: ``""`` when every cycle is kept, else
+        ``"the last 10,000 of 100,000 cycles"``."""
+        if not self.dropped:
+            return ""
+        return f"the last {len(self.time):,} of {self.cycles:,} cycles"
 
     def arrays(self) -> dict[str, np.ndarray]:
         """The numeric columns as arrays (``time``, ``q``, ``qdot``, ``wrench``)."""
@@ -179,3 +225,12 @@ class Trace:
                                  f"{', '.join(matches)}", caller_place())
         raise WorkbenchError(f"no task '{task}'{what} ran; tasks{what}: "
                              f"{', '.join(known) or 'none'}", caller_place())
+
+
+def _checked_window(value: Any) -> int | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+        raise WorkbenchError(f"trace window {value!r}: give a whole number of cycles, 1 or "
+                             "more (None keeps every cycle)", caller_place())
+    return int(value)
