@@ -10,6 +10,7 @@ setup installs into the venv (``python -m ipykernel install --prefix .venv
 from __future__ import annotations
 
 import functools
+import os
 import sys
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from nbclient import NotebookClient
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 ALL = sorted(p.name for p in NOTEBOOKS.glob("*.py"))
+os.environ.setdefault("WORKBENCH_SWEEP_RUNS", "4")  # 06_sweeps: 4 runs a study, not 100 (CI time)
 
 # Appended to each notebook under test: the kernel must be the project's Python.
 _PREFIX_PROBE = "import sys; print('kernel prefix:', sys.prefix)"
