@@ -34,30 +34,31 @@ def codes(err: str) -> list[str]:
     return re.findall(r"warning: (W\d{3}):", err)
 
 
-# (file, extra arguments, the code, the line of the offending element)
+# (file, extra arguments, the code, the lines of the offending elements); each file also
+# holds near misses that must not warn
 TRIPS = [
-    ("w002_never_ends.xml", [], "W002", 11),         # the monitor-less sub-skill waited for
-    ("w003_unhandled_event.xml", [], "W003", 24),    # the state whose succeeded is unhandled
-    ("w004_never_fires.xml", [], "W004", 9),         # the transition's misspelt event
-    ("w005_same_priority.xml", [], "W005", 9),       # the second task on z
-    ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", 5),  # target hole
-    ("w007_no_gain.xml", [], "W007", 11),            # gain 0
-    ("w008_unread.xml", [], "W008", 8),              # the skill's speed nobody reads
-    ("w009_csv_length.xml", [], "W009", 7),          # three velocities, two axes
+    ("w002_never_ends.xml", [], "W002", [11]),         # the monitor-less sub-skill waited for
+    ("w003_unhandled_event.xml", [], "W003", [24]),    # the state whose succeeded is unhandled
+    ("w004_never_fires.xml", [], "W004", [9]),         # the transition's misspelt event
+    ("w005_same_priority.xml", [], "W005", [9]),       # the second task on z
+    ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", [5]),  # target hole
+    ("w007_no_gain.xml", [], "W007", [11]),            # gain 0 (orientation's 5 stays)
+    ("w008_unread.xml", [], "W008", [8, 10]),          # speed nobody reads; spare_height
+    ("w009_csv_length.xml", [], "W009", [7]),          # three velocities, two axes
 ]
 
 
-@pytest.mark.parametrize(("file", "extra", "code", "line"), TRIPS,
+@pytest.mark.parametrize(("file", "extra", "code", "lines"), TRIPS,
                          ids=[t[2] for t in TRIPS])
 def test_each_warning_code_is_raised_at_the_offending_line_by_a_skill_written_to_trip_it(
         capsys: pytest.CaptureFixture[str], file: str, extra: list[str], code: str,
-        line: int) -> None:
+        lines: list[int]) -> None:
     path = CHECKS / file
     status, out, err = check(capsys, str(path), *extra)
     assert status == 0, err
-    assert f"{shown(path)}:{line}: warning: {code}: " in err, err
-    assert set(codes(err)) == {code}, err  # the file trips its own code only
-    assert out.strip().endswith(f"{len(codes(err))} warnings")
+    found = re.findall(r"^(.*):(\d+): warning: (W\d{3}): ", err, re.MULTILINE)
+    assert found == [(shown(path), str(line), code) for line in lines], err
+    assert out.strip().endswith(f"{len(lines)} warnings")
 
 
 def test_a_never_ending_skill_is_named_with_what_it_waits_for(

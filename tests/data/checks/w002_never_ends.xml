@@ -14,4 +14,20 @@
       </clone>
     </member>
   </clone>
+  <!-- no warning: the tracking runs beside a motion that ends the concurrency -->
+  <clone id="ends_beside" prototype="concurrency_skill">
+    <member id="skills">
+      <clone id="up" prototype="lin_motion">
+        <member id="tool">grip_point</member>
+        <member id="target">component_1</member>
+        <member id="axes">z</member>
+        <member id="offsets">0.1</member>
+      </clone>
+      <clone id="stay" prototype="cartesian_tracking">
+        <member id="tool">grip_point</member>
+        <member id="target">component_1</member>
+        <member id="axes">x, y</member>
+      </clone>
+    </member>
+  </clone>
 </library>

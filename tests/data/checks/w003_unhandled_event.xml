@@ -23,6 +23,13 @@
       </clone>
       <clone id="again" prototype="idle_duration">
         <member id="duration">0.1</member>
+        <!-- no warning: a failure nothing in the statechart names passes on as its event -->
+        <member id="monitors">
+          <clone id="stuck" prototype="duration_monitor">
+            <member id="duration">5.0</member>
+            <member id="event">stuck</member>
+          </clone>
+        </member>
       </clone>
     </member>
   </clone>

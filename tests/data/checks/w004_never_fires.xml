@@ -15,5 +15,13 @@
         <member id="duration">0.1</member>
       </clone>
     </member>
+    <!-- no warning: wait's own succeeded leads out -->
+    <member id="transitions">
+      <clone prototype="transition">
+        <member id="source">wait</member>
+        <member id="event">succeeded</member>
+        <member id="outcome">succeeded</member>
+      </clone>
+    </member>
   </clone>
 </library>

@@ -15,6 +15,11 @@
           </clone>
         </member>
       </clone>
+      <!-- no warning: a bound on z, inequality rows beside the task's -->
+      <clone id="floor" prototype="bound_task">
+        <member id="coordinates">z</member>
+        <member id="lower">0.02</member>
+      </clone>
     </member>
   </clone>
 </library>

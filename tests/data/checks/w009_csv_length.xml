@@ -6,4 +6,11 @@
     <member id="axes">x, y</member>
     <member id="velocity">0.01, 0.02, 0.03</member>
   </clone>
+  <!-- no warning: one velocity for all the axes -->
+  <clone id="one_for_two" prototype="cartesian_velocity">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="axes">x, y</member>
+    <member id="velocity">0.01</member>
+  </clone>
 </library>
