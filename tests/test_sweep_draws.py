@@ -1,5 +1,6 @@
-"""What each run of a sweep is given comes from the seed alone (workbench.sweeps.draws),
-and the summary's interval is Wilson's (workbench.sweeps.table)."""
+"""What each run of a sweep is given comes from the seed alone (workbench.sweeps.draws);
+the table measures where bodies ended in the displaced body's own frame, and the
+summary's interval is Wilson's (workbench.sweeps.table)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import scipy.stats
 from workbench.errors import WorkbenchError
 from workbench.sweeps import Choice, Normal, Uniform, wilson
 from workbench.sweeps.draws import check_sigma, plan
+from workbench.sweeps.table import build_table
 
 
 def test_a_runs_draws_depend_on_the_seed_and_its_index_not_on_how_many_runs_there_are() -> None:
@@ -80,3 +82,15 @@ def test_the_wilson_interval_has_its_textbook_values() -> None:
     lo, hi = wilson(100, 100)
     assert hi == 1.0 and lo == pytest.approx(0.9630, abs=1e-4)
     assert wilson(0, 0) == (0.0, 1.0)
+
+
+def test_where_a_body_ended_is_measured_in_the_displaced_bodys_own_frame() -> None:
+    draws = plan({}, {"hole_block": (0.001, 0.0, 0.0)}, 1, 0)
+    quarter = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]   # turned 90 degrees about z
+    row = {"run": 0, "status": "ended", "event": "succeeded", "fixed": ["hole_block"],
+           "bodies": {"hole_block": {"pos": [0.5, 0.0, 0.04], "quat": quarter},
+                      "peg": {"pos": [0.5, 0.01, 0.03], "quat": [1.0, 0.0, 0.0, 0.0]}}}
+    table = build_table(draws, [row], {"perturb": ["hole_block"], "runs": 1})
+    rel = table.loc[0, ["peg in hole_block.x", "peg in hole_block.y", "peg in hole_block.z"]]
+    assert np.allclose(rel.to_numpy(dtype=float), [0.01, 0.0, -0.01])  # along its own x
+    assert table.loc[0, "peg.y"] == 0.01 and bool(table.loc[0, "succeeded"])
