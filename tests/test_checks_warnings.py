@@ -39,7 +39,7 @@ def codes(err: str) -> list[str]:
 TRIPS = [
     ("w002_never_ends.xml", [], "W002", [11]),         # the monitor-less sub-skill waited for
     ("w003_unhandled_event.xml", [], "W003", [24]),    # the state whose succeeded is unhandled
-    ("w004_never_fires.xml", [], "W004", [9]),         # the transition's misspelt event
+    ("w004_never_fires.xml", [], "W004", [9, 19, 29]),  # misspelt, unreached, hidden
     ("w005_same_priority.xml", [], "W005", [9]),       # the second task on z
     ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", [5]),  # target hole
     ("w007_no_gain.xml", [], "W007", [11]),            # gain 0 (orientation's 5 stays)

@@ -33,4 +33,21 @@
       </clone>
     </member>
   </clone>
+  <!-- no warning: a statechart without outcomes ends with its last state's succeeded -->
+  <clone id="plain_chart" prototype="statechart_skill">
+    <member id="skills">
+      <clone id="wait" prototype="idle_duration">
+        <member id="duration">0.1</member>
+        <member id="transitions">
+          <clone prototype="transition">
+            <member id="event">succeeded</member>
+            <member id="target">again</member>
+          </clone>
+        </member>
+      </clone>
+      <clone id="again" prototype="idle_duration">
+        <member id="duration">0.1</member>
+      </clone>
+    </member>
+  </clone>
 </library>

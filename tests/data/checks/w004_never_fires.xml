@@ -13,10 +13,23 @@
       </clone>
       <clone id="then" prototype="idle_duration">
         <member id="duration">0.1</member>
+        <member id="transitions">
+          <!-- W004: `then` is never reached -->
+          <clone prototype="transition">
+            <member id="event">succeeded</member>
+            <member id="outcome">done</member>
+          </clone>
+        </member>
       </clone>
     </member>
-    <!-- no warning: wait's own succeeded leads out -->
     <member id="transitions">
+      <!-- W004: wait's own transition on "succeded" is taken first -->
+      <clone prototype="transition">
+        <member id="source">wait</member>
+        <member id="event">succeded</member>
+        <member id="target">wait</member>
+      </clone>
+      <!-- no warning: wait's own succeeded leads out -->
       <clone prototype="transition">
         <member id="source">wait</member>
         <member id="event">succeeded</member>
