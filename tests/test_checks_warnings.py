@@ -68,6 +68,14 @@ def test_a_never_ending_skill_is_named_with_what_it_waits_for(
     assert "(the sequence never_ends waits for it)" in err
 
 
+def test_a_transition_hidden_by_another_is_told_so(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    _, _, err = check(capsys, str(CHECKS / "w004_never_fires.xml"))
+    assert "misspelt_event.transitions[0] (on 'succeded') can never fire: an earlier " \
+        "transition of 'wait' on 'succeded' is taken instead" in err
+    assert "its state 'then' is never reached" in err
+
+
 def test_the_unread_top_level_value_is_warned_about_too(
         capsys: pytest.CaptureFixture[str]) -> None:
     path = CHECKS / "w008_unread.xml"
@@ -134,7 +142,8 @@ def test_explain_of_an_unknown_code_exits_2_listing_the_known_ones(
 def test_the_output_names_the_allowed_implementation_packages(
         capsys: pytest.CaptureFixture[str]) -> None:
     _, out, _ = check(capsys, str(DATA / "usage.xml"))
-    assert "implementations allowed from component_library, workbench" in out
+    assert ("implementations allowed from component_library, "
+            + ", ".join(instantiate.ALLOWED_PACKAGES)) in out
     with instantiate.allowing_package("my_company.monitors"):
         _, out, _ = check(capsys, str(DATA / "usage.xml"))
     assert "my_company.monitors" in out

@@ -7,13 +7,19 @@ scripts): a derived prototype's ``<member id="implementation">`` appends to
 the list it inherits, so the **last** ``python`` entry -- the most derived
 one -- is used (`python_implementation`).
 
-Only classes in allowed packages may be named — the project's component
-library (``workbench``; the paper's ``component_library.*`` is its alias for
-``workbench.components.*``) and packages a user allows explicitly with
-`allow_package` (undone with `disallow_package`, or for a block with
-`allowing_package`). Anything else (``os``, ``subprocess``, a user module not
-allowed) is refused with a `WorkbenchError` at the implementation's
-file:line, before anything is imported.
+Only classes in allowed packages may be named — the packages of the
+component library, `ALLOWED_PACKAGES` (the paper's ``component_library.*`` is
+an alias of ``workbench.components.*``, `ALIASES`), and packages a user allows
+explicitly with `allow_package` (undone with `disallow_package`, or for a
+block with `allowing_package`); `allowed_packages()` lists them all. Anything
+else (``os``, ``subprocess``, the workbench's viewer or command line, a user
+module not allowed, a relative import) is refused with a `WorkbenchError` at
+the implementation's file:line, before anything is imported; and the class
+must be defined in an allowed package, not merely imported into one (a
+component module's ``Path`` is pathlib's).
+
+A parameter naming a file to write (a log script's ``file``) goes through
+`output_path`: from a DSL file only a relative path below the working folder.
 
 A skill's spec (`workbench.spec`) records each class as an `Implementation`
 (module and class names, checked here): a worker process that receives the
@@ -26,14 +32,22 @@ import importlib
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from .errors import WorkbenchError
 from .model import Parameter
+from .model.inheritance import decisive
 
-_ALLOWED: set[str] = {"workbench"}
-# The paper's name of the component library (Listing 1), mapped onto ours.
-_ALIASES = {"component_library": "workbench.components"}
+ALLOWED_PACKAGES: tuple[str, ...] = (
+    "workbench.components", "workbench.control", "workbench.coordination",
+    "workbench.kinematics")
+"""Where implementations may come from without `allow_package`: monitors and scripts,
+tasks and controllers, skills and statecharts, chains. Not the rest of the workbench
+(its viewer opens a socket, its command line writes files)."""
+ALIASES: dict[str, str] = {"component_library": "workbench.components"}
+"""Module names of the paper (Listing 1), mapped onto ours."""
+_ALLOWED: set[str] = set(ALLOWED_PACKAGES)
 
 
 def allow_package(name: str) -> None:
@@ -48,12 +62,12 @@ def allow_package(name: str) -> None:
 def disallow_package(name: str) -> None:
     """Refuse implementations from package `name` again (allowed with `allow_package`).
 
-    The component library (``workbench``) cannot be disallowed; a package not
-    allowed is left as it is.
+    The component library (`ALLOWED_PACKAGES`, or ``workbench`` holding them)
+    cannot be disallowed; a package not allowed is left as it is.
     """
     _check_name(name)
-    if name == "workbench":
-        raise WorkbenchError("the component library 'workbench' cannot be disallowed")
+    if any(_within(p, name) or _within(name, p) for p in ALLOWED_PACKAGES):
+        raise WorkbenchError(f"the component library '{name}' cannot be disallowed")
     _ALLOWED.discard(name)
 
 
@@ -75,26 +89,37 @@ def allowing_package(name: str) -> Iterator[None]:
             _ALLOWED.discard(name)
 
 
+def _is_dotted_name(name: object) -> bool:
+    """``a.b.c`` of identifiers: no relative import (``.os``), no path, no empty part."""
+    return isinstance(name, str) and bool(name) and all(
+        part.isidentifier() for part in name.split("."))
+
+
 def _check_name(name: str) -> None:
-    if not isinstance(name, str) or not name or not all(
-            part.isidentifier() for part in name.split(".")):
+    if not _is_dotted_name(name):
         raise WorkbenchError(f"'{name}' is not a package name")
 
 
 def allowed_packages() -> list[str]:
-    return sorted(_ALLOWED | set(_ALIASES))
+    """The packages implementations may come from now: `ALLOWED_PACKAGES`, those
+    allowed with `allow_package`, and the aliases of `ALIASES`."""
+    return sorted(_ALLOWED | set(ALIASES))
 
 
 def module_name(module: str) -> str:
     """The module actually imported for an implementation's `module` (aliases applied)."""
     head, _, rest = module.partition(".")
-    if head in _ALIASES:
-        return _ALIASES[head] + ("." + rest if rest else "")
+    if head in ALIASES:
+        return ALIASES[head] + ("." + rest if rest else "")
     return module
 
 
+def _within(module: str, package: str) -> bool:
+    return module == package or module.startswith(package + ".")
+
+
 def _is_allowed(module: str) -> bool:
-    return any(module == p or module.startswith(p + ".") for p in _ALLOWED)
+    return any(_within(module, p) for p in _ALLOWED)
 
 
 def python_implementation(param: Parameter) -> tuple[str, str, str | None] | None:
@@ -145,6 +170,13 @@ def implementation(param: Parameter) -> Implementation | None:
     if found is None:
         return None
     module, cls, where = found
+    if not _is_dotted_name(module):
+        raise WorkbenchError(f"implementation module '{module}' of {param.path} is not a "
+                             "module name (names with dots between them, no relative import)",
+                             where)
+    if not (isinstance(cls, str) and cls.isidentifier() and not cls.startswith("_")):
+        raise WorkbenchError(f"implementation class '{cls}' of {param.path} is not a class "
+                             "name (one name, not starting with '_')", where)
     real = module_name(module)
     if not _is_allowed(real):
         raise WorkbenchError(
@@ -160,6 +192,12 @@ def implementation(param: Parameter) -> Implementation | None:
     if not isinstance(klass, type):
         raise WorkbenchError(f"module '{module}' has no class '{cls}' (for {param.path})",
                              where)
+    if not _is_allowed(klass.__module__):
+        # imported into an allowed module from elsewhere: the class is not the library's
+        raise WorkbenchError(
+            f"implementation '{module}.{cls}' of {param.path} is {klass.__module__}."
+            f"{klass.__qualname__}, outside the allowed packages "
+            f"({', '.join(allowed_packages())})", where)
     return Implementation(real, cls, where)
 
 
@@ -193,3 +231,30 @@ def instantiate(param: Parameter, **context: Any) -> Any:
         raise
     except (TypeError, ValueError) as err:
         raise WorkbenchError(f"{param.path}: {klass.__name__}: {err}", param.where) from None
+
+
+def output_path(param: Parameter) -> Path | None:
+    """The file a parameter names for the workbench to write (a log script's ``file``),
+    checked; None when it is undefined.
+
+    A value set from Python is the user's own choice and may name any path. A
+    value from a DSL file (a file may come from anyone) must be a relative path
+    that stays below the working folder (no ``..``, no absolute path, no link out
+    of it); anything else is refused at the line that set it.
+    """
+    value = param.value
+    if value is None:
+        return None
+    stated = decisive(param.resolved().layers())
+    path = Path(str(value))
+    if stated is not None and stated.from_python:
+        return path
+    where = stated.where if stated is not None else param.where
+    folder = Path.cwd().resolve()
+    if path.is_absolute() or ".." in path.parts or not (
+            folder / path).resolve().is_relative_to(folder):
+        raise WorkbenchError(
+            f"{param.path}: '{value}' is outside the working folder: a file a DSL file names "
+            "is written below the working folder only (a relative path without '..'); set "
+            "another path from Python", where)
+    return folder / path

@@ -6,12 +6,42 @@ refined skill is a small file that loads back to the same resolved model.
 
 from __future__ import annotations
 
+import re
+from typing import Any
+
 from lxml import etree
 
 from .node import MEMBER, Node
-from .values import format_value
+from .values import format_value, parse_text
 
 _INDENT = "  "
+# Characters XML 1.0 cannot hold at all (not even as &#...;): control characters, surrogates.
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def unwritable(kind: str, value: Any) -> str | None:
+    """Why a native of `kind` would not read back as itself from the DSL, or None.
+
+    A Python edit is exported as DSL text, so what the text cannot say is refused
+    when it is set: characters XML cannot hold, a csv item with a comma (it
+    reads back as two), an empty text (it reads back as no value), a csv whose
+    last item is empty (the reader strips it), an int too long for Python to
+    write.
+    """
+    try:
+        text = format_value(kind, value)
+    except ValueError:  # an int beyond sys.get_int_max_str_digits()
+        return "an int this long cannot be written as text"
+    bad = _NOT_XML.search(text)
+    if bad is not None:
+        return f"the character {bad.group()!r} cannot be written in XML"
+    again = parse_text(kind, text)  # a native's own text always parses (NaN is refused)
+    if again != value:
+        return (f"{value!r} cannot be written: it would read back from the DSL as {again!r} "
+                "(a csv item holds no comma, and an empty text is no value)")
+    if text != text.strip():  # the reader strips it: the next export would differ
+        return f"{value!r} ends in an empty item, which the DSL cannot write"
+    return None
 
 
 def _text_of(node: Node) -> str:

@@ -19,6 +19,7 @@ from typing import Any
 from ..caller import caller_place
 from ..dsl.node import CLONE, MEMBER, NESTED_SLOT, PRIMITIVE, Node
 from ..dsl.values import ValueError_, coerce, is_basic
+from ..dsl.writer import unwritable
 from ..errors import WorkbenchError
 from . import inheritance as inh
 from .builtin import BUILTIN_WHERE
@@ -179,12 +180,21 @@ def _top(view: Parameter) -> str:
 
 def _coerce(view: Parameter, kind: str, new: Any) -> Any:
     try:
-        return coerce(kind, new)
+        native = coerce(kind, new)
     except ValueError_ as err:
         raise WorkbenchError(f"{view.path}: {err} (expected {kind})") from None
+    problem = unwritable(kind, native)  # every edit must export (DESIGN §3.2)
+    if problem is not None:
+        raise WorkbenchError(f"{view.path}: {problem}")
+    return native
 
 
 def _check_restrictions(view: Parameter, native: Any) -> None:
+    if view.is_reference:
+        # the value replaces the reference: the restrictions are the parameter's own (as
+        # the load of its export checks them), not those of what the reference stood for
+        stand_in = Node(tag=MEMBER, id=view.id, has_value=True, text=native, from_python=True)
+        view = view.what_if((stand_in, *view.layers()))
     problem = restriction_problem(view, native)
     if problem:
         raise WorkbenchError(f"{view.path}: {problem}")

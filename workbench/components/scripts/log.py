@@ -8,7 +8,7 @@ from typing import IO, TYPE_CHECKING, Any
 import numpy as np
 
 from ...errors import WorkbenchError
-from ...instantiate import natives
+from ...instantiate import natives, output_path
 from ...kinematics.loop import WRENCH_COMPONENTS
 from ..base import Script, problem
 
@@ -46,7 +46,9 @@ class LogScript(Script):
         period = float(arguments.get("period", 0.1))
         if period < 0:
             raise ValueError("period must not be negative")
-        return {"values": values, "period": period, "file": arguments.get("file") or None}
+        # a file from a DSL file is written below the working folder only (untrusted files)
+        out = output_path(param["file"]) if arguments.get("file") else None
+        return {"values": values, "period": period, "file": None if out is None else str(out)}
 
     def __init__(self, values: list[str], period: float = 0.1, file: str | None = None) -> None:
         self.values, self.period, self.file = values, period, file
