@@ -29,7 +29,7 @@ from tests.helpers.fuzz import time_bound
 from workbench.dsl.values import coerce, format_value, is_basic, parse_text
 from workbench.model.walk import walk
 
-CASES = 2_000
+CASES = int(os.environ.get("FUZZ_EDIT_CASES", "2000"))
 HERE = os.path.relpath(__file__)
 
 
@@ -43,6 +43,12 @@ class Paths(list):
 
     def __repr__(self) -> str:
         return f"<{len(self)} paths>"
+
+
+@pytest.fixture(scope="module")
+def base(lib: wb.Library) -> str:
+    """The library's text as loaded: every case ends with it (its edits undone)."""
+    return lib.export()
 
 
 @pytest.fixture(scope="module")
@@ -176,22 +182,33 @@ def _expected(view: Any, value: Any) -> tuple[str | None, Any]:
         return kind, None
 
 
+def _top(path: str) -> str:
+    return path.split(".")[0].split("[")[0]
+
+
 def _one_edit(lib: wb.Library, paths: list[str], data: st.DataObject) -> int:
-    """One random edit; asserts the contract; returns the undo steps it added."""
+    """One random edit; asserts the contract; returns the undo steps it added.
+
+    What an edit may change is its paths' top-level parameters and a new clone: those
+    are compared (the test compares the whole library once the case is undone)."""
     op = data.draw(st.sampled_from([*SIMPLE, "clone", "lib_clone", "group", "temporary"]))
     path = data.draw(a_path(paths))
     value = data.draw(VALUES)
     if op in ("attribute", "parent_item") and "." not in path:
         op = "item"  # a top-level parameter has no parent to set it on
-    before = lib.export()
+    extra: tuple[Any, ...] = ()
+    if op in ("clone", "lib_clone"):
+        extra = (data.draw(NEW_IDS),)
+    elif op in ("group", "temporary"):
+        extra = (data.draw(a_path(paths)), data.draw(VALUES))
     ids = lib.ids()
+    touched = [t for t in dict.fromkeys([_top(path), *(
+        _top(x) if isinstance(x, str) else "" for x in extra)]) if t in ids]
+    before = lib.export(touched)
     try:
-        view = lib[path]
-        kind, native = _expected(view, value)
+        kind, native = _expected(lib[path], value)
     except wb.WorkbenchError:
-        view, kind, native = None, None, None
-    except (ValueError, TypeError, IndexError):
-        view, kind, native = None, None, None
+        kind, native = None, None
     try:
         if op in SIMPLE:
             lines = _lines(SIMPLE[op])
@@ -199,20 +216,23 @@ def _one_edit(lib: wb.Library, paths: list[str], data: st.DataObject) -> int:
         elif op in ("clone", "lib_clone"):
             helper = _clone if op == "clone" else _lib_clone
             lines = _lines(helper)
-            helper(lib, path, value, data.draw(NEW_IDS))
+            helper(lib, path, value, *extra)
         else:
             helper = _group if op == "group" else _temporary
             lines = _lines(helper, extra=2) if op == "group" else _lines(helper)
-            helper(lib, path, value, data.draw(a_path(paths)), data.draw(VALUES))
+            helper(lib, path, value, *extra)
     except wb.WorkbenchError as err:
         places = {p.where for p in err.problems}
         assert places <= {f"{HERE}:{n}" for n in lines}, (op, path, value, str(err))
-        assert lib.export() == before, (op, path, value)
+        assert lib.export(touched) == before, (op, path, value)
         assert lib.ids() == ids
         return 0
-    lib.export()  # every applied edit can be written
+    # every applied edit can be written
+    now = lib.ids()
+    lib.export([t for t in dict.fromkeys([*touched, *extra[:1]]) if t in now])
     if op == "temporary":
-        assert lib.export() == before, (op, path, value)
+        assert lib.export(touched) == before, (op, path, value)
+        assert lib.ids() == ids
         return 0
     if op in ("item", "value", "attribute", "parent_item") and kind is not None \
             and is_basic(kind):
@@ -228,15 +248,15 @@ def _one_edit(lib: wb.Library, paths: list[str], data: st.DataObject) -> int:
                                  HealthCheck.function_scoped_fixture])
 @given(data=st.data())
 def test_an_edit_from_python_applies_fully_or_is_refused_at_the_callers_line_changing_nothing(
-        data: st.DataObject, lib: wb.Library, paths: list[str]) -> None:
-    base = lib.export()
+        data: st.DataObject, lib: wb.Library, paths: list[str], base: str) -> None:
     steps = 0
     try:
         with time_bound(5.0):
             for _ in range(data.draw(st.integers(1, 3))):
                 steps += _one_edit(lib, paths, data)
     finally:
-        for _ in range(steps):
-            assert lib.undo()
-    assert not lib.undo()  # a refused edit left no step behind
+        undone = 0
+        while lib.undo():  # all of it, so that the next case starts from the loaded library
+            undone += 1
+    assert undone == steps  # a refused edit left no step behind
     assert lib.export() == base

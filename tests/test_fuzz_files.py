@@ -60,6 +60,11 @@ def _load_mutant(base: _Base, path: Path, data: bytes, done: list[str]) -> str:
         # when the base was loaded; resolving all of it again per case is 10x slower)
         problems = check_references(lib, new)
         assert all(not unplaced(p) for p in problems), (done, problems)
+        for k in new:  # what a user reads next
+            try:
+                lib[k].value  # noqa: B018
+            except wb.WorkbenchError as err:
+                assert not unplaced(err), (done, str(err))
         lib.export(new)  # what loaded can be written back
     finally:
         unload(lib, path, new)

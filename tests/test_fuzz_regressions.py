@@ -122,3 +122,26 @@ def test_assigning_to_a_read_only_name_is_an_error_at_the_callers_line(
     assert err.value.message == "'meta' is read-only; a child named 'meta' is p['meta']"
     assert err.value.where == _line(err)
     assert lib.export() == before
+
+
+@pytest.mark.parametrize("empty", ["", "  ", np.array([])])
+def test_an_empty_text_or_array_for_a_csv_parameter_is_refused_as_no_value(
+        lib: wb.Library, empty: object) -> None:
+    before = lib.export()
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["my_lin_motion"].offsets = empty  # it would export as no value at all
+    assert "is no value" in err.value.message
+    assert err.value.where == _line(err)
+    assert lib.export() == before
+
+
+def test_an_int_too_long_to_write_is_refused_and_one_just_short_of_it_is_kept(
+        lib: wb.Library) -> None:
+    before = lib.export()
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["lin_motion.monitors.monitor.samples"] = 10**5000
+    assert "cannot be written" in err.value.message
+    assert err.value.where == _line(err)
+    assert lib.export() == before
+    with lib.temporary({"lin_motion.monitors.monitor.samples": 10**4299}):  # 4,300 digits
+        assert "1" + "0" * 4299 in lib.export(["lin_motion"])

@@ -53,6 +53,9 @@ class Source:
     needs: tuple[Path, ...]
     text: bytes
 
+    def __repr__(self) -> str:  # hypothesis prints it with a failing case
+        return f"<{self.path.parent.name}/{self.path.name}>"
+
 
 def _defined_and_used(path: Path) -> tuple[set[str], set[str]]:
     root = etree.parse(str(path)).getroot()
@@ -128,7 +131,10 @@ def tree_mutation(draw: st.DrawFn, root: etree._Element) -> str:
         target.insert(draw(st.integers(0, len(target))), el)
     elif op == "attr":
         name = draw(st.sampled_from(NAMES))
-        value = draw(st.sampled_from(ATTR_VALUES) | st.text(max_size=8))
+        # the file's own names make cycles, self-references and collisions
+        own = sorted({v for e in els for k, v in e.attrib.items() if k != "index"}) or ["x"]
+        value = draw(st.sampled_from(own) | st.sampled_from(ATTR_VALUES) | st.text(max_size=8)
+                     | st.lists(st.sampled_from(own), min_size=2, max_size=3).map(".".join))
         el.set(name, _xml_safe(value))
     elif op == "drop_attr":
         if el.attrib:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import reprlib
+import sys
 from typing import Any
 
 SCALARS = ("string", "float", "int", "bool")
@@ -100,10 +101,18 @@ def _coerce_scalar(scalar: str, value: Any) -> str | float | int | bool:
         raise ValueError_(f"{show(value)} is not a {scalar}")
     if scalar == "int":
         if isinstance(value, int) or (hasattr(value, "__index__")):
-            return int(value)
-        if isinstance(value, float) and value.is_integer():
-            return int(value)
-        raise ValueError_(f"{show(value)} is not an int")
+            out = int(value)
+        elif isinstance(value, float) and value.is_integer():
+            out = int(value)
+        else:
+            raise ValueError_(f"{show(value)} is not an int")
+        if out.bit_length() > 14_000:  # near sys.get_int_max_str_digits() (4,300 digits)
+            try:
+                str(out)
+            except ValueError:  # Python neither writes nor reads it as text
+                raise ValueError_(f"an int of over {sys.get_int_max_str_digits()} digits "
+                                  "cannot be written") from None
+        return out
     if scalar == "float":
         try:
             out = float(value)
@@ -122,11 +131,15 @@ def coerce(kind: str, value: Any) -> Native:
     if hasattr(value, "tolist"):  # numpy: an array is a list, a numpy scalar a scalar
         value = value.tolist()
     if isinstance(value, str):
+        if not value.strip():  # "" for a csv would read as []: the DSL writes no value
+            raise ValueError_("an empty text is no value; give a value")
         return parse_text(kind, value)
     if kind.endswith("_csv"):
         scalar = scalar_of(kind)
         if not isinstance(value, list | tuple):
             return [_coerce_scalar(scalar, value)]
+        if not value:  # np.array([]): no items is no value
+            raise ValueError_("an empty list is no value; give a value")
         return [_coerce_scalar(scalar, v) for v in value]
     return _coerce_scalar(kind, value)
 
