@@ -41,7 +41,7 @@ TRIPS = [
     ("w003_unhandled_event.xml", [], "W003", [24]),    # the state whose succeeded is unhandled
     ("w004_never_fires.xml", [], "W004", [9, 19, 29]),  # misspelt, unreached, hidden
     ("w005_same_priority.xml", [], "W005", [9]),       # the second task on z
-    ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", [5]),  # target hole
+    ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", [5, 19]),  # hole, a list
     ("w007_no_gain.xml", [], "W007", [11]),            # gain 0 (orientation's 5 stays)
     ("w008_unread.xml", [], "W008", [8, 10]),          # speed nobody reads; spare_height
     ("w009_csv_length.xml", [], "W009", [7]),          # three velocities, two axes

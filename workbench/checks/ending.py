@@ -13,7 +13,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from ..coordination.events import SUCCEEDED
 from ..model import Parameter
 from .context import Context, Warning_
 from .events import chart, ending_events, kind
@@ -34,13 +33,12 @@ def _culprit(skill: Parameter, ctx: Context) -> tuple[Parameter, str]:
     """The sub-skill that keeps a never-ending `skill` from ending, and why."""
     what = kind(skill)
     if what == "sequence_skill":
+        # the first sub-skill that never ends: those before it can only succeed, or the
+        # sequence would end with their other events
         for sub in skill["skills"]:
-            events = ending_events(sub, ctx.events)
-            if events == frozenset():
+            if ending_events(sub, ctx.events) == frozenset():
                 inner, why = _culprit(sub, ctx)
                 return inner, why + f" (the sequence {skill.path} waits for it)"
-            if events is None or SUCCEEDED not in events:
-                break
     if what == "concurrency_skill":
         names = ", ".join(str(s.id or s.prototype) for s in skill["skills"]) or "none"
         return skill, f"has no monitor, and none of its sub-skills ({names}) ever ends"

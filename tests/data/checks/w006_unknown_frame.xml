@@ -12,4 +12,14 @@
     <member id="axes">z</member>
     <member id="offsets">0.05</member>
   </clone>
+  <!-- W006: nor component_3, one of a frame list's frames -->
+  <clone id="visit_parts" prototype="idle_duration">
+    <member id="scripts">
+      <clone prototype="frame_list_script">
+        <member id="frames">component_1, component_3</member>
+        <member id="frame">current_part</member>
+        <member id="parent" reference_id="robot.base_link"/>
+      </clone>
+    </member>
+  </clone>
 </library>

@@ -22,4 +22,14 @@
       </member>
     </member>
   </clone>
+  <!-- no warning: the template's lift is read by its clone -->
+  <clone id="lift_template" prototype="lin_motion">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="axes">z</member>
+    <clone id="lift" prototype="float_csv">0.1</clone>
+  </clone>
+  <clone id="lift_by_it" prototype="lift_template">
+    <member id="offsets" reference_id="lift"/>
+  </clone>
 </library>
