@@ -20,11 +20,14 @@ import argparse
 import json
 import os
 import time
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 import workbench as wb
-from workbench.sweeps import SweepResult
+
+if TYPE_CHECKING:  # the spawned workers import this file again: pandas only where used
+    import pandas as pd
+
+    from workbench.sweeps import SweepResult
 
 
 def timed(lib: wb.Library, runs: int, workers: int) -> tuple[float, SweepResult]:
@@ -36,6 +39,8 @@ def timed(lib: wb.Library, runs: int, workers: int) -> tuple[float, SweepResult]
 
 
 def main() -> None:
+    import pandas as pd
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=48)
     parser.add_argument("--rounds", type=int, default=1)

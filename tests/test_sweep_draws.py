@@ -94,3 +94,12 @@ def test_where_a_body_ended_is_measured_in_the_displaced_bodys_own_frame() -> No
     rel = table.loc[0, ["peg in hole_block.x", "peg in hole_block.y", "peg in hole_block.z"]]
     assert np.allclose(rel.to_numpy(dtype=float), [0.01, 0.0, -0.01])  # along its own x
     assert table.loc[0, "peg.y"] == 0.01 and bool(table.loc[0, "succeeded"])
+
+
+def test_wb_sweep_is_the_function_whatever_was_imported_before() -> None:
+    import workbench as wb
+    import workbench.sweeps.runner
+    import workbench.sweeps.sweep  # noqa: F401 - a submodule binds its name in its package
+
+    assert callable(wb.sweep) and wb.sweep.__name__ == "sweep"
+    assert callable(workbench.sweeps.sweep)

@@ -28,14 +28,16 @@ import multiprocessing
 import os
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..caller import caller_place
 from ..errors import WorkbenchError
 from ..model import Library, Parameter
 from .draws import check_sigma, grid_points, is_distribution, is_grid, plan
 from .runner import ERROR, LibrarySource, RunTask, run_one
-from .table import SweepResult, build_table
+
+if TYPE_CHECKING:
+    from .table import SweepResult
 
 
 def sweep(skill: str | Path | Parameter, scene: str = "tabletop",
@@ -102,6 +104,8 @@ def sweep(skill: str | Path | Parameter, scene: str = "tabletop",
             "distributions": {k: repr(v) for k, v in {**parameters, **perturb}.items()
                               if is_distribution(v) or k in perturb}}
     rows = _execute(tasks, executor, workers, progress, str(view.id))
+    from .table import SweepResult, build_table  # pandas: not in the workers
+
     return SweepResult(build_table(draws, rows, meta))
 
 
