@@ -37,7 +37,7 @@ def codes(err: str) -> list[str]:
 # (file, extra arguments, the code, the lines of the offending elements); each file also
 # holds near misses that must not warn
 TRIPS = [
-    ("w002_never_ends.xml", [], "W002", [11]),         # the monitor-less sub-skill waited for
+    ("w002_never_ends.xml", [], "W002", [11, 34, 43]),  # what waits for, or never ends
     ("w003_unhandled_event.xml", [], "W003", [24]),    # the state whose succeeded is unhandled
     ("w004_never_fires.xml", [], "W004", [9, 19, 29]),  # misspelt, unreached, hidden
     ("w005_same_priority.xml", [], "W005", [9]),       # the second task on z
@@ -66,6 +66,18 @@ def test_a_never_ending_skill_is_named_with_what_it_waits_for(
     _, _, err = check(capsys, str(CHECKS / "w002_never_ends.xml"))
     assert "never_ends can never end: never_ends.skills.stay has no monitor" in err
     assert "(the sequence never_ends waits for it)" in err
+    assert "holds_forever can never end: holds_forever has no monitor, and none of its " \
+        "sub-skills (stay) ever ends" in err
+    assert "stays_in_its_state can never end: stays_in_its_state has no monitor, and no " \
+        "state it reaches ends with an event that leads out" in err
+
+
+def test_an_unhandled_event_is_one_handled_elsewhere_or_succeeded_not_a_failure(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    _, _, err = check(capsys, str(CHECKS / "w003_unhandled_event.xml"))
+    assert "forgets_a_transition.skills.again can end with 'late' or 'succeeded', which no " \
+        "transition of the statechart forgets_a_transition handles" in err
+    assert "stuck" not in err
 
 
 def test_a_transition_hidden_by_another_is_told_so(

@@ -57,9 +57,11 @@ def check(ctx: Context) -> Iterator[Warning_]:
 
 def _unknown(ctx: Context, view: Parameter, names: list[object],
              known: set[str]) -> Iterator[Warning_]:
-    for name in names:
-        if isinstance(name, str) and name and name not in known:
-            source = view.explain().source
-            where = source.where if source is not None and source.where else view.where
-            yield Warning_("W006", f"{view.path}: scene '{ctx.scene}' has no frame '{name}' "
-                           f"(its frames: {', '.join(sorted(known))})", where)
+    missing = [n for n in names if isinstance(n, str) and n and n not in known]
+    if not missing:
+        return
+    source = view.explain().source
+    where = source.where if source is not None and source.where else view.where
+    said = ", ".join(f"'{n}'" for n in missing)
+    yield Warning_("W006", f"{view.path}: scene '{ctx.scene}' has no frame {said} (its "
+                   f"frames: {', '.join(sorted(known))})", where)

@@ -30,4 +30,22 @@
       </clone>
     </member>
   </clone>
+  <!-- W002: none of the concurrency's sub-skills ends -->
+  <clone id="holds_forever" prototype="concurrency_skill">
+    <member id="skills">
+      <clone id="stay" prototype="cartesian_tracking">
+        <member id="tool">grip_point</member>
+        <member id="target">component_1</member>
+      </clone>
+    </member>
+  </clone>
+  <!-- W002: the statechart's one state never ends -->
+  <clone id="stays_in_its_state" prototype="statechart_skill">
+    <member id="skills">
+      <clone id="stay" prototype="cartesian_tracking">
+        <member id="tool">grip_point</member>
+        <member id="target">component_1</member>
+      </clone>
+    </member>
+  </clone>
 </library>

@@ -23,11 +23,16 @@
       </clone>
       <clone id="again" prototype="idle_duration">
         <member id="duration">0.1</member>
-        <!-- no warning: a failure nothing in the statechart names passes on as its event -->
+        <!-- late is handled for wait, not here; a failure nothing in the statechart names
+             (stuck) passes on as its event: no warning -->
         <member id="monitors">
           <clone id="stuck" prototype="duration_monitor">
             <member id="duration">5.0</member>
             <member id="event">stuck</member>
+          </clone>
+          <clone id="late" prototype="duration_monitor">
+            <member id="duration">6.0</member>
+            <member id="event">late</member>
           </clone>
         </member>
       </clone>
