@@ -4,7 +4,9 @@ Prints where a cycle's wall time goes, the real-time factor against a
 baseline measured in the same run (the same physics stepped with nothing
 else: the ceiling any controller can reach), and, last, one JSON line with
 ``realtime_factor``; ``controller_share`` = real-time factor / physics-only
-real-time factor (what share of the ceiling the controller keeps; goal ≥ 0.35);
+real-time factor (what share of the ceiling the controller keeps; goal ≥ 0.35), and
+``controller_share_cpu``, the same ratio by the CPU time of the thread (the physics
+baseline's over the run's: what other processes take of the machine left out);
 ``coordination_overhead_us``, per cycle: monitors, events,
 priority order, trace — without robot I/O (the command included), kinematics,
 controllers, the solver, and the skills' start and stop; ``skill_switch_us``,
@@ -64,18 +66,19 @@ def application(folder: Path, moves: int = 9) -> Path:
     return path
 
 
-def physics_only(seconds: float) -> float:
-    """Wall seconds for stepping the same plant for `seconds` with no controller."""
+def physics_only(seconds: float) -> tuple[float, float]:
+    """Wall and CPU (thread) seconds for stepping the same plant for `seconds` with no
+    controller."""
     from workbench.sim.scene import build_plant, reset_to_home
 
     model = build_plant("panda", "tabletop")
     data = mujoco.MjData(model)
     reset_to_home(model, data)
     steps = int(round(seconds / model.opt.timestep))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     for _ in range(steps):
         mujoco.mj_step(model, data)
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.thread_time() - c0
 
 
 class SideTimer:
@@ -103,8 +106,9 @@ class SideTimer:
         return timed
 
 
-def one_run(session: wb.Session) -> tuple[Any, Any, SideTimer, SideTimer]:
-    """The application once: its result and loop, the command's and the switches' time."""
+def one_run(session: wb.Session) -> tuple[Any, Any, SideTimer, SideTimer, float]:
+    """The application once: its result and loop, the command's and the switches' time,
+    and the CPU (thread) seconds of its cycles."""
     session.start("shuttle")
     runner = session.runner
     assert runner is not None
@@ -114,10 +118,12 @@ def one_run(session: wb.Session) -> tuple[Any, Any, SideTimer, SideTimer]:
     for skill in runner.root.walk():
         skill.start = switch.wrap(skill.start)  # type: ignore[method-assign]
         skill.stop = switch.wrap(skill.stop)  # type: ignore[method-assign]
+    c0 = time.thread_time()
     result = runner.run(timeout=60)
+    cpu = time.thread_time() - c0
     del runner.robot.command   # the robot's own method again
     assert result.event == "succeeded", result
-    return result, runner, command, switch
+    return result, runner, command, switch, cpu
 
 
 def cycle_percentiles(lib: wb.Library, rate: float, q: float = 99.9) -> dict[str, float]:
@@ -172,14 +178,16 @@ def main() -> None:
         lib = wb.load(application(Path(tmp)), library=True, robot="panda")
     session = wb.Session(lib, scene="tabletop", rate=rate)
     best = None
-    base = float("inf")
+    base = base_cpu = run_cpu = float("inf")
     for _ in range(3):   # runs and the physics baseline alternate: both see the same load
         found = one_run(session)
         if best is None or found[1].wall < best[1].wall:
             best = found
-        base = min(base, physics_only(found[0].sim_time))
+        run_cpu = min(run_cpu, found[4])
+        wall, cpu = physics_only(found[0].sim_time)
+        base, base_cpu = min(base, wall), min(base_cpu, cpu)
     assert best is not None
-    result, runner, command, switch = best
+    result, runner, command, switch, _cpu = best
     n = result.cycles
     per = {k: v / n * 1e6 for k, v in runner.timing.items()}
     # the command is robot I/O, the switches are skills starting: out of coordination
@@ -188,6 +196,7 @@ def main() -> None:
     per["skill switches"] = switch.seconds / n * 1e6
     physics_factor = result.sim_time / base
     share = result.realtime_factor / physics_factor
+    share_cpu = base_cpu / run_cpu  # the same ratio by CPU time: the machine's other load out
     fast = cycle_percentiles(lib, 1000.0)
     print(f"application: {result.sim_time:.2f} s simulated in {runner.wall:.2f} s wall, "
           f"{n} cycles at {rate:g} Hz, {len(result.trace.events)} events")
@@ -196,7 +205,8 @@ def main() -> None:
     print(f"skill switches: {switch.calls} starts and stops, "
           f"{switch.seconds / max(switch.calls, 1) * 1e3:.2f} ms each")
     print(f"real-time factor {result.realtime_factor:.1f}× (physics alone "
-          f"{physics_factor:.1f}×: the controller keeps {share:.2f} of the ceiling)")
+          f"{physics_factor:.1f}×: the controller keeps {share:.2f} of the ceiling; by CPU "
+          f"time {share_cpu:.2f})")
     print(f"at 1 kHz, {fast['cycles']} cycles: compute median {fast['median_compute']:.0f} µs, "
           f"p99.9 {fast['compute']:.0f} µs (wall {fast['wall']:.0f} µs; with the physics "
           f"{fast['with_physics']:.0f} µs)")
@@ -204,6 +214,7 @@ def main() -> None:
           "(other load blurs the wall figures)")
     print(json.dumps({"realtime_factor": round(result.realtime_factor, 2),
                       "controller_share": round(share, 3),
+                      "controller_share_cpu": round(share_cpu, 3),
                       "coordination_overhead_us": round(per["coordination"], 2),
                       "skill_switch_us": round(per["skill switches"], 2),
                       "cycle_us": round(runner.wall / n * 1e6, 1),
