@@ -238,9 +238,9 @@ def output_path(param: Parameter) -> Path | None:
     checked; None when it is undefined.
 
     A value set from Python is the user's own choice and may name any path. A
-    value from a DSL file (a file may come from anyone) must be a relative path
-    that stays below the working folder (no ``..``, no absolute path, no link out
-    of it); anything else is refused at the line that set it.
+    value from a DSL file (a file may come from anyone) must name a file below the
+    working folder, links followed (``..``, an absolute path elsewhere or a link
+    out of it are refused at the line that set it).
     """
     value = param.value
     if value is None:
@@ -251,10 +251,8 @@ def output_path(param: Parameter) -> Path | None:
         return path
     where = stated.where if stated is not None else param.where
     folder = Path.cwd().resolve()
-    if path.is_absolute() or ".." in path.parts or not (
-            folder / path).resolve().is_relative_to(folder):
+    if not (folder / path).resolve().is_relative_to(folder):  # '..', absolute, a link out
         raise WorkbenchError(
             f"{param.path}: '{value}' is outside the working folder: a file a DSL file names "
-            "is written below the working folder only (a relative path without '..'); set "
-            "another path from Python", where)
+            "is written below the working folder only; set another path from Python", where)
     return folder / path
