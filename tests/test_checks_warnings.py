@@ -37,6 +37,7 @@ def codes(err: str) -> list[str]:
 # (file, extra arguments, the code, the lines of the offending elements); each file also
 # holds near misses that must not warn
 TRIPS = [
+    ("w001_required.xml", [], "W001", [3]),            # the clone leaving target undefined
     ("w002_never_ends.xml", [], "W002", [11, 34, 43]),  # what waits for, or never ends
     ("w003_unhandled_event.xml", [], "W003", [24]),    # the state whose succeeded is unhandled
     ("w004_never_fires.xml", [], "W004", [9, 19, 29]),  # misspelt, unreached, hidden
@@ -166,6 +167,6 @@ def test_an_unknown_scene_is_an_error(capsys: pytest.CaptureFixture[str]) -> Non
     assert status == 2 and "--scene: unknown scene 'moon'" in err
 
 
-def test_every_code_but_w001_has_its_trip_file() -> None:
-    assert sorted(p.name[:4] for p in CHECKS.glob("*.xml")) == \
-        [c.lower() for c in CODES if c != "W001"]
+def test_every_code_has_its_trip_file() -> None:
+    assert sorted(p.name[:4] for p in CHECKS.glob("*.xml")) == [c.lower() for c in CODES]
+    assert [t[2] for t in TRIPS] == list(CODES)

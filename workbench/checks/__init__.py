@@ -1,13 +1,29 @@
 """Static checks of `workbench check`, beyond resolving every reference.
 
-What can be known without a scene or a run:
+Errors (`static_problems`), for everything loaded: every ``meta.implementation``
+names an allowed, importable class; every task's coordinates exist in its
+skill's feature chains, and its ``desired`` list has a length the paper's
+conventions accept; the same for a control-error monitor's ``errors``.
 
-- every ``meta.implementation`` names an allowed, importable class;
-- every task's coordinates exist in its skill's feature chains, and its
-  ``desired`` list has a length the paper's conventions accept; the same for a
-  control-error monitor's ``errors``;
-- (warning ``W001``) a skill defined in the files given on the command line
-  leaves a required parameter undefined, so it cannot run as it is.
+Warnings (`warnings`), only for the top-level parameters of the files named
+on the command line, each ``file:line: warning: Wnnn: message`` at the
+offending element; one module a check, its definition in its docstring and
+in ``workbench check --explain CODE`` (`codes`):
+
+- W001 a required parameter undefined (not for templates: a skill used as a
+  prototype, or one of the library's core and skill library);
+- W002 a skill that can never end (`ending`, on `events`' reading of the
+  coordination rules);
+- W003 an event no transition handles where the statechart expects an
+  outcome, W004 a transition that can never fire (`transitions`);
+- W005 two tasks at the same priority on one coordinate (`priorities`);
+- W006 a frame the ``--scene`` does not have (`frames`);
+- W007 a controller without gains (`gains`);
+- W008 a parameter defined and never referenced (`unread`);
+- W009 a csv whose length does not match its coordinates (`lengths`).
+
+The checks read parameters only (no spec is built, nothing runs): the whole
+shipped library checks in a fraction of a second.
 """
 
 from __future__ import annotations
