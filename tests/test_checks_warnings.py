@@ -155,7 +155,7 @@ def test_explain_of_an_unknown_code_exits_2_listing_the_known_ones(
 def test_the_output_names_the_allowed_implementation_packages(
         capsys: pytest.CaptureFixture[str]) -> None:
     _, out, _ = check(capsys, str(DATA / "usage.xml"))
-    assert ("implementations allowed from component_library, "
+    assert ("; implementations allowed from component_library (= workbench.components), "
             + ", ".join(instantiate.ALLOWED_PACKAGES)) in out
     with instantiate.allowing_package("my_company.monitors"):
         _, out, _ = check(capsys, str(DATA / "usage.xml"))

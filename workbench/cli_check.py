@@ -49,12 +49,19 @@ def cmd_check(args: argparse.Namespace) -> int:
     for w in found:
         print(str(w), file=sys.stderr)
     # one line, the first and the last: what was checked, where implementations may come
-    # from (component_library: the paper's name of workbench.components), the warnings
+    # from, the warnings
     print(f"ok: {len(lib)} parameters from {len(lib.files)} files, all references resolved "
           f"(robot {args.robot}" + (f", scene {args.scene}" if args.scene else "") + "); "
-          f"implementations allowed from {', '.join(allowed_packages())}"
+          f"implementations allowed from {_packages(allowed_packages())}"
           + (f"; {len(found)} warnings" if found else ""))
     return 2 if found and args.strict else 0
+
+
+def _packages(names: list[str]) -> str:
+    """The allowed packages, an alias with what it stands for."""
+    from .instantiate import ALIASES
+
+    return ", ".join(f"{n} (= {ALIASES[n]})" if n in ALIASES else n for n in names)
 
 
 def given_ids(lib: Library, paths: list[str]) -> list[str]:
