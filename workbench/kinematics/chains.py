@@ -120,10 +120,28 @@ class PoseChain(Chain):
         np.dot(rpy_rate_map(rpy), twist_jacobian[3:], out=jacobian[3:])  # no temporary
         self._position(translation, twist_jacobian[:3], values, jacobian)
 
+    def evaluate_world(self, rotation: np.ndarray, translation: np.ndarray,
+                       base_t: np.ndarray, world_jacobian: np.ndarray, values: np.ndarray,
+                       jacobian: np.ndarray) -> None:
+        """`evaluate` with ``twist_jacobian`` given as ``R_base^T`` (`base_t`) and the
+        relative Jacobian in world axes (`FrameTree.relative_world_jacobian_and_pose`):
+        each half turned into base axes by its own product, the linear one into
+        `jacobian` where it can (no reshape, no copy): the same products."""
+        rpy = rpy_of(rotation)
+        values[3:] = rpy
+        np.dot(rpy_rate_map(rpy), np.dot(base_t, world_jacobian[3:]), out=jacobian[3:])
+        self._position_world(translation, base_t, world_jacobian[:3], values, jacobian)
+
     def _position(self, p: np.ndarray, twist_jacobian: np.ndarray,
                   values: np.ndarray, jacobian: np.ndarray) -> None:
         """Fill ``values[:3]`` and ``jacobian[:3] = d(chi[:3])/dp @ twist_jacobian``."""
         raise NotImplementedError
+
+    def _position_world(self, p: np.ndarray, base_t: np.ndarray,
+                        world_jacobian: np.ndarray, values: np.ndarray,
+                        jacobian: np.ndarray) -> None:
+        """`_position` with ``twist_jacobian = base_t @ world_jacobian``."""
+        self._position(p, np.dot(base_t, world_jacobian), values, jacobian)
 
 
 class CartesianChain(PoseChain):
@@ -135,6 +153,12 @@ class CartesianChain(PoseChain):
                   values: np.ndarray, jacobian: np.ndarray) -> None:
         values[:3] = p
         jacobian[:3] = twist_jacobian
+
+    def _position_world(self, p: np.ndarray, base_t: np.ndarray,
+                        world_jacobian: np.ndarray, values: np.ndarray,
+                        jacobian: np.ndarray) -> None:
+        values[:3] = p
+        np.dot(base_t, world_jacobian, out=jacobian[:3])
 
 
 class CylindricalChain(PoseChain):

@@ -357,10 +357,26 @@ class FrameTree:
 
         The arrays are new on every call.
         """
+        base_t, world, rotation, translation = self.relative_world_jacobian_and_pose(base, tip)
+        n = len(self.joints)
+        # rotate the linear and the angular rows into base axes, in one product
+        jac = np.matmul(base_t, world.reshape(2, 3, n)).reshape(6, n)
+        return jac, rotation, translation
+
+    def relative_world_jacobian_and_pose(self, base: Frame, tip: Frame
+                                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                    np.ndarray]:
+        """`relative_jacobian_and_pose` before its Jacobian is turned into base axes:
+        ``(R_base^T, W, rotation, translation)`` with `relative_jacobian` = ``R_base^T``
+        times each half (linear rows, angular rows) of ``W`` (6 x n, world axes), for a
+        caller that multiplies it by a map of its own first (`PoseChain.evaluate_world`).
+
+        ``W`` is valid until the next Jacobian the tree computes (with a fixed base, a
+        view of its buffer); the rotation and translation are new on every call.
+        """
         rb, pb = self._world(base)
         rt, pt = self._world(tip)
         offset = pt - pb
-        n = len(self.joints)
         if base.fixed:
             world = self._jacobian(tip, pt)
         else:
@@ -370,9 +386,7 @@ class FrameTree:
             # omega_b x offset = -[offset]x omega_b (np.cross costs ~25 us here)
             world[:3] += np.dot(pin.skew(offset), jb[3:])
         rbt = rb.T
-        # rotate the linear and the angular rows into base axes, in one product
-        jac = np.matmul(rbt, world.reshape(2, 3, n)).reshape(6, n)
-        return jac, np.dot(rbt, rt), np.dot(rbt, offset)
+        return rbt, world, np.dot(rbt, rt), np.dot(rbt, offset)
 
     def _frame(self, name: str) -> Frame:
         try:

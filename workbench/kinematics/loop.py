@@ -240,15 +240,17 @@ class KinematicLoop:
         single = self._single
         if single is not None:  # one pose chain: no slicing, no dispatch
             chain, base, tip = single
-            twist_jac, rotation, translation = tree.relative_jacobian_and_pose(base, tip)
-            chain.evaluate(rotation, translation, twist_jac, values, jacobian)
+            base_t, world, rotation, translation = tree.relative_world_jacobian_and_pose(
+                base, tip)
+            chain.evaluate_world(rotation, translation, base_t, world, values, jacobian)
             return self._keep(memo, values, jacobian)
         for chain, rows, frames in self._parts:
             if isinstance(chain, PoseChain):
                 base, tip = frames  # type: ignore[misc]
-                twist_jac, rotation, translation = tree.relative_jacobian_and_pose(base, tip)
-                chain.evaluate(rotation, translation, twist_jac, values[rows],
-                               jacobian[rows])
+                base_t, world, rotation, translation = tree.relative_world_jacobian_and_pose(
+                    base, tip)
+                chain.evaluate_world(rotation, translation, base_t, world, values[rows],
+                                     jacobian[rows])
             else:
                 selected = frames
                 values[rows] = tree.data.qpos[tree.qpos_index][selected]  # type: ignore[index]
