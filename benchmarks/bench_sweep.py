@@ -42,7 +42,7 @@ def main() -> None:
     import pandas as pd
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=int, default=48)
+    parser.add_argument("--runs", type=int, default=64)
     parser.add_argument("--rounds", type=int, default=1)
     args = parser.parse_args()
     lib = wb.load(library=True, robot="panda")

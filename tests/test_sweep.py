@@ -185,6 +185,9 @@ def test_a_value_the_model_refuses_is_an_error_before_any_run(lib: wb.Library) -
     ({"runs": 0}, "runs=0"),
     ({"rate": 5000}, "5000"),
     ({"scene": "peg_in_hol"}, "unknown scene"),
+    ({"parameters": {"search_radius": [0.002], "peg_in_hole.search_radius": [0.003]}},
+     "are the same parameter"),
+    ({"parameters": {"search_radius": []}}, "empty grid"),
 ])
 def test_bad_arguments_are_errors_before_any_run(lib: wb.Library, kwargs: dict[str, Any],
                                                  message: str) -> None:

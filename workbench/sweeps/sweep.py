@@ -74,6 +74,14 @@ def sweep(skill: str | Path | Parameter, scene: str = "tabletop",
     perturb = dict(perturb or {})
     _check_numbers(runs, seed, rate, timeout, workers, where)
     overrides = {key: _path(lib, view, key, where) for key in parameters}
+    for key, path in overrides.items():
+        first = next(k for k, p in overrides.items() if p == path)
+        if first != key:
+            raise WorkbenchError(f"parameters: '{first}' and '{key}' are the same parameter "
+                                 f"({path})", where)
+        if is_grid(parameters[key]) and not len(parameters[key]):
+            raise WorkbenchError(f"parameters: '{key}' has an empty grid: give the values to "
+                                 "try", where)
     _check_perturb(scene, perturb, where)
     try:
         draws = plan(parameters, perturb, runs, seed)
