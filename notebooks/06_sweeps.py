@@ -102,9 +102,10 @@ print(summary)
 
 # %% [markdown]
 # The plots: how each run ended over the drawn sideways displacement; how far
-# the peg ended off the hole's axis (under 0.25 mm a side fits the hole)
-# and how long each run took, against how far the hole was moved — the
-# search takes longer the farther it has to go —; and the peak forces.
+# the peg ended off the hole's axis (the fit leaves 0.25 mm a side, so a peg
+# in the hole is within about 0.35 mm of it) and how long each run took,
+# against how far the hole was moved — the search takes longer the farther it
+# has to go —; and the peak forces.
 
 # %%
 fig = study.plot()
