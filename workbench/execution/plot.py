@@ -50,11 +50,15 @@ def plot_run(trace: Trace, event: str | None, sim_time: float,
     axes[2].set_ylabel("q̇ (rad/s)")
     axes[2].set_xlabel("time (s)")
     for when, path, raised in trace.events:
+        if trace.dropped and when < t[0]:  # raised in a cycle the trace's window left out
+            continue
         for a in axes:
             a.axvline(when, color="grey", lw=0.8, ls="--")
         axes[0].annotate(f"{path.rsplit('.', 1)[-1]}: {raised}", (when, 1.0),
                          xycoords=("data", "axes fraction"), rotation=90, va="top",
                          ha="right", fontsize="x-small", color="grey")
-    fig.suptitle(f"run ended with {event or 'timeout'} after {sim_time:.2f} s")
+    kept = trace.kept()  # a long run's trace keeps its last cycles: say so
+    fig.suptitle(f"run ended with {event or 'timeout'} after {sim_time:.2f} s"
+                 + (f" ({kept})" if kept else ""))
     fig.tight_layout()
     return fig

@@ -245,6 +245,8 @@ def segments(run: Any) -> list[Segment]:
     by_cycle: dict[int, list[tuple[str, str]]] = {}
     for when, skill, event in trace.events:  # the cycle the event was raised in
         i = int(np.searchsorted(t, when + 1e-9, side="right")) - 1
+        if i < 0 and trace.dropped:  # raised in a cycle the trace's window left out
+            continue
         by_cycle.setdefault(max(i, 0), []).append((skill, event))
     out: list[Segment] = []
     start = 0
@@ -319,6 +321,8 @@ def overview(run: Any, title: str | None = None, fig: Figure | None = None) -> F
         ax.set_xlabel("")
     if title is None and hasattr(run, "sim_time"):
         title = f"run ended with {run.event or run.status} after {run.sim_time:.2f} s"
+        if trace.kept():  # a long run's trace keeps its last cycles: say so
+            title += f" ({trace.kept()})"
     if title:
         fig.suptitle(title)
     fig.tight_layout()
