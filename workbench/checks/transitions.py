@@ -38,13 +38,15 @@ def unhandled(ctx: Context) -> Iterator[Warning_]:
         for name, events in found.reached.items():
             handled = {t.event for t in found.transitions if t.source == name}
             elsewhere = {t.event for t in found.transitions if t.source != name}
-            for event in sorted((events or frozenset()) - handled):
-                if event == SUCCEEDED or event in elsewhere:
-                    state = found.states[name]
-                    yield Warning_(
-                        "W003", f"{state.path} ends with '{event}', which no transition of "
-                        f"the statechart {found.skill.path} handles: the statechart ends "
-                        f"with '{event}' there instead of an outcome", _where(state))
+            lost = [e for e in sorted((events or frozenset()) - handled)
+                    if e == SUCCEEDED or e in elsewhere]
+            if lost:
+                state = found.states[name]
+                said = " or ".join(f"'{e}'" for e in lost)
+                yield Warning_(
+                    "W003", f"{state.path} can end with {said}, which no transition of the "
+                    f"statechart {found.skill.path} handles: the statechart then ends with "
+                    "that event there, not with an outcome", state.where)
 
 
 def never_fire(ctx: Context) -> Iterator[Warning_]:
@@ -63,10 +65,6 @@ def never_fire(ctx: Context) -> Iterator[Warning_]:
                 why = f"'{t.source}' never ends with '{t.event}' (it ends with {raised})"
             yield Warning_("W004", f"{t.param.path} (on '{t.event}') can never fire: {why}",
                            _event_where(t.param))
-
-
-def _where(param: Parameter) -> str | None:
-    return param.where
 
 
 def _event_where(t: Parameter) -> str | None:
