@@ -180,7 +180,7 @@ class Session:
         if result is not None:
             result.devices = self.robot.world.devices()
             if runner is not None and runner.source is not None:  # the parameters as they ran
-                from .execution.run_file import setup_of
+                from .execution.run_setup import setup_of
                 result.setup = setup_of(self.library, runner.source,
                                         robot=str(self.robot_param["name"].value),
                                         scene=self.scene, rate=self.robot.rate,

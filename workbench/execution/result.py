@@ -11,6 +11,7 @@ from typing import Any
 
 from ..caller import caller_place
 from ..errors import WorkbenchError
+from .run_setup import RunSetup, made
 from .trace import Trace
 
 
@@ -59,31 +60,6 @@ class Cause:
         return {"kind": self.kind, "event": self.event, "skill": self.skill,
                 "time": round(self.time, 6), "component": self.component, "path": self.path,
                 "where": self.where, "detail": self.detail}
-
-
-@dataclass(frozen=True)
-class RunSetup:
-    """What a run ran with, as a session hands it to the result: the skill (its
-    parameter path), the robot, scene, control rate, solver method and
-    workpiece displacements, the resolved basic value of every parameter of the
-    skill's tree with the run's overrides applied (``parameters``: path → value,
-    a reference's the value it resolved to), where each reference of the tree
-    resolved to (``references``: path → the parameter path), which skill
-    library it was loaded over (``all``: ``skills/``, ``core``: ``skills/core/``)
-    and the DSL of the library's parameters that are not shipped with the
-    workbench (``dsl``, ``lib.export`` of them): loaded with ``wb.load(file,
-    library=library == "all", robot=robot)`` it runs again."""
-
-    skill: str
-    robot: str
-    scene: str
-    rate: float
-    method: str = "hierarchical"
-    perturb: dict[str, list[float]] = field(default_factory=dict)
-    parameters: dict[str, Any] = field(default_factory=dict)
-    references: dict[str, str] = field(default_factory=dict)
-    library: str = "all"
-    dsl: str = ""
 
 
 @dataclass
@@ -155,7 +131,12 @@ class RunResult:
                 file, is not a saved run, or was written by a newer workbench.
         """
         from .run_file import read
-        return read(Path(path), caller_place())
+        return read(Path(path), caller_place(), cls._of_fields)
+
+    @classmethod
+    def _of_fields(cls, fields: dict[str, Any]) -> RunResult:
+        cause = fields.pop("cause")
+        return cls(**fields, cause=made(Cause, cause) if cause is not None else None)
 
     def _recorded(self) -> Any:
         if self.recording is None:

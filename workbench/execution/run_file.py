@@ -19,7 +19,7 @@ cycles, wall_time), the events (with their times and skill paths), the final
 frames and bodies (the plant's ground truth), max_wrench, devices, the
 monitors' watches, the robot's description, the trace's ``window`` and the
 cycles it had ``dropped`` before its first row, which columns hold what, and
-``setup`` (`workbench.execution.result.RunSetup`: skill, robot, scene, rate,
+``setup`` (`workbench.execution.run_setup.RunSetup`: skill, robot, scene, rate,
 method, perturb, every resolved parameter value, the DSL to run it again).
 ``workbench.recording`` is an ``.npz`` (numpy) holding the replay's frames:
 times, the plant's qpos, what each overlay drew (frame poses, loops, targets,
@@ -34,17 +34,14 @@ from __future__ import annotations
 import dataclasses
 import io
 import json
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-from ..errors import Problems, WorkbenchError
-
-if TYPE_CHECKING:
-    from ..model import Library, Parameter
-    from .result import RunResult, RunSetup
+from ..errors import WorkbenchError
+from .run_setup import RunSetup, made, plain
 
 FORMAT = "workbench run"
 VERSION = 1
@@ -54,75 +51,6 @@ WRENCH = ("fx", "fy", "fz", "tx", "ty", "tz")
 SUFFIX = ".parquet"
 
 
-# -- what a session hands the result ----------------------------------------------
-
-def setup_of(library: Library, skill: Parameter, *, robot: str, scene: str, rate: float,
-             method: str, perturb: dict[str, Any]) -> RunSetup:
-    """The `RunSetup` of a run of `skill` now (call it while the run's overrides apply)."""
-    from .. import CORE, ROBOTS, SKILLS
-    from .result import RunSetup
-
-    shipped = {SKILLS.resolve(), ROBOTS.resolve()}
-    core = CORE.resolve()
-    own: list[str] = []
-    library_part = "core"
-    for name in library.ids():
-        node = library.definitions.get(name)
-        where = getattr(node, "where", None) or ""
-        file = Path(where.rsplit(":", 1)[0]).resolve() if ":" in where else None
-        inside = file is not None and any(s in file.parents for s in shipped)
-        if not inside:
-            own.append(name)
-        elif file is not None and SKILLS.resolve() in file.parents and core not in file.parents:
-            library_part = "all"  # a library skill beside the core prototypes
-    top = skill.path.split(".", 1)[0].split("[", 1)[0]
-    if top not in own and top in library.ids():
-        own.append(top)
-    values, references = parameters_of(skill)
-    return RunSetup(skill=skill.path, robot=robot, scene=scene, rate=float(rate),
-                    method=method,
-                    perturb={b: [float(v) for v in d] for b, d in perturb.items()},
-                    parameters=values, references=references, library=library_part,
-                    dsl=library.export(own) if own else "")
-
-
-def parameters_of(skill: Parameter) -> tuple[dict[str, Any], dict[str, str]]:
-    """Every basic value of `skill`'s parameter tree as the run reads it (path →
-    value: a reference to a basic value gives the value it resolves to; one that
-    cannot be read is ``{"error": message}``), and where each reference of the
-    tree resolves to (path → the parameter's path it stands for)."""
-    from ..dsl.values import is_basic
-    from ..model import walk
-
-    values: dict[str, Any] = {}
-    references: dict[str, str] = {}
-    for view in walk(skill, problems=Problems()):
-        try:
-            if view.is_reference:
-                references[view.path] = view.resolved().path
-            kind = view.kind
-            if kind is not None and is_basic(kind):
-                values[view.path] = _plain(view.value)
-        except WorkbenchError as err:
-            values[view.path] = {"error": err.message}
-    return values, references
-
-
-def _plain(value: Any) -> Any:
-    """`value` as JSON holds it (tuples and arrays as lists)."""
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, tuple | list):
-        return [_plain(v) for v in value]
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if value is None or isinstance(value, bool | int | float | str):
-        return value
-    return str(value)
-
-
 # -- writing ------------------------------------------------------------------------
 
 def target(path: Path) -> Path:
@@ -130,7 +58,7 @@ def target(path: Path) -> Path:
     return path if path.suffix else path.with_suffix(SUFFIX)
 
 
-def write(result: RunResult, path: Path, where: str | None) -> Path:
+def write(result: Any, path: Path, where: str | None) -> Path:
     """Write `result` to `path` (module doc); returns the path written."""
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -143,7 +71,7 @@ def write(result: RunResult, path: Path, where: str | None) -> Path:
                              "exist", where)
     table, columns = _trace_table(result.trace)
     meta = _metadata(result, columns)
-    schema_meta = {META: json.dumps(meta, default=_plain).encode()}
+    schema_meta = {META: json.dumps(meta, default=plain).encode()}
     if result.recording is not None and len(result.recording):
         schema_meta[RECORDING] = _recording_bytes(result.recording)
     try:
@@ -246,7 +174,7 @@ def _levels_type() -> Any:
                                ("reason", pa.string())]))
 
 
-def _metadata(result: RunResult, columns: dict[str, Any]) -> dict[str, Any]:
+def _metadata(result: Any, columns: dict[str, Any]) -> dict[str, Any]:
     import mujoco
 
     trace = result.trace
@@ -311,8 +239,9 @@ def _recording_bytes(recording: Any) -> bytes:
 
 # -- reading ------------------------------------------------------------------------
 
-def read(path: Path, where: str | None) -> RunResult:
-    """The `RunResult` saved in `path` (module doc)."""
+def read(path: Path, where: str | None, build: Callable[[dict[str, Any]], Any]) -> Any:
+    """The run saved in `path` (module doc): `build` makes it of the `RunResult`'s
+    fields (the cause as its fields, or None); the recording is set on it after."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -345,7 +274,7 @@ def read(path: Path, where: str | None) -> RunResult:
                              f"{version}; this one reads up to {VERSION}): update the "
                              "workbench to load it", where)
     try:
-        result = _result(table, meta)
+        result = build(_fields(table, meta))
         if RECORDING in raw and meta.get("recording"):
             result.recording = _recording(raw[RECORDING], meta)
     except WorkbenchError as err:
@@ -360,11 +289,10 @@ def _first_line(err: BaseException) -> str:
     return (str(err).strip().splitlines() or [type(err).__name__])[0]
 
 
-def _result(table: Any, meta: dict[str, Any]) -> RunResult:
+def _fields(table: Any, meta: dict[str, Any]) -> dict[str, Any]:
     from ..control.solver import LevelReport
     from ..control.stack import SolveResult
     from ..robot.description import RobotDescription
-    from .result import Cause, RunResult, RunSetup
     from .trace import Trace, Watch
 
     columns = meta["columns"]
@@ -408,29 +336,22 @@ def _result(table: Any, meta: dict[str, Any]) -> RunResult:
                                              lv["reason"]) for lv in levels[i]])
                     for i in range(n)]
     trace.events = [(float(t), str(p), str(e)) for t, p, e in meta["events"]]
-    trace.watches = [_made(Watch, w) for w in meta["watches"]]
+    trace.watches = [made(Watch, w) for w in meta["watches"]]
     robot = meta.get("robot")
     if robot is not None:
-        trace.robot = _made(RobotDescription, {k: tuple(v) if isinstance(v, list) else v
+        trace.robot = made(RobotDescription, {k: tuple(v) if isinstance(v, list) else v
                                                for k, v in robot.items()})
     if "window" in meta:  # the trace's window as the run kept it, and the cycles before it
         trace.window = meta["window"]
         trace.dropped = int(meta.get("dropped", 0))
     cause = meta.get("cause")
     setup = meta.get("setup")
-    return RunResult(
-        event=meta["event"], sim_time=float(meta["sim_time"]), cycles=int(meta["cycles"]),
-        wall_time=float(meta["wall_time"]), trace=trace, frames=meta["frames"],
-        bodies=meta["bodies"], max_wrench=meta["max_wrench"], message=meta["message"],
-        status=meta["status"], cause=_made(Cause, cause) if cause is not None else None,
-        devices=meta["devices"], setup=_made(RunSetup, setup) if setup is not None else None)
-
-
-def _made(cls: type, data: dict[str, Any]) -> Any:
-    """A dataclass from its saved fields: those it no longer has are left out (a file
-    of an older workbench), those it has since added take their defaults."""
-    known = {f.name for f in dataclasses.fields(cls)}
-    return cls(**{k: v for k, v in data.items() if k in known})
+    return {"event": meta["event"], "sim_time": float(meta["sim_time"]),
+            "cycles": int(meta["cycles"]), "wall_time": float(meta["wall_time"]),
+            "trace": trace, "frames": meta["frames"], "bodies": meta["bodies"],
+            "max_wrench": meta["max_wrench"], "message": meta["message"],
+            "status": meta["status"], "cause": cause, "devices": meta["devices"],
+            "setup": made(RunSetup, setup) if setup is not None else None}
 
 
 class StoredOverlay:
