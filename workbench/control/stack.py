@@ -161,6 +161,7 @@ class Stack:
         self._cached: tuple[Any, ...] = (None,) * 5  # what the constants are for
         self._constants_now: tuple[np.ndarray, ...] = ()
         self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
+        self._period: tuple[float, np.ndarray] = (0.0, np.zeros(n))
         self._names: list[tuple[str, ...]] = []
         self.bounds = (self._bounds[0], self._bounds[1])
         """The q̇ bounds of the last solve (lower, upper)."""
@@ -362,15 +363,23 @@ class Stack:
         if names != self._names:  # the same list while the levels stay (results share it)
             self._names = names
         names = self._names
-        lower, upper = self.velocity_bounds(dt)
+        if self.acceleration_limit is None:
+            lower, upper = self.velocity_bounds(dt)
+        else:  # velocity_bounds' own branch, without its call
+            self._braking_bounds(self._qpos[self._qpos_index], dt)
+            lower, upper = self.bounds
         eager = self.report is True
         qdot, ok, status, reports = self.solver.solve(jacobians, velocities, lower, upper,
                                                       names, eager, lowers)
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
         self.previous[:] = qdot if ok else 0.0
-        if self.commanded is not None:
-            np.multiply(self.previous, dt, out=self._moved)
-            self.commanded += self._moved
+        commanded = self.commanded
+        if commanded is not None:
+            period = self._period  # dt as an array (a scalar operand costs a ufunc more)
+            if period[0] != dt:
+                period = self._period = (dt, np.full(len(commanded), dt))
+            np.multiply(self.previous, period[1], out=self._moved)
+            np.add(commanded, self._moved, out=commanded)
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
         # "lazy": keep this cycle's rows (the tasks' change) for a report computed when read
