@@ -45,7 +45,7 @@ TRIPS = [
     ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", [5, 19]),  # hole, a list
     ("w007_no_gain.xml", [], "W007", [11]),            # gain 0 (orientation's 5 stays)
     ("w008_unread.xml", [], "W008", [8, 10]),          # speed nobody reads; spare_height
-    ("w009_csv_length.xml", [], "W009", [7]),          # three velocities, two axes
+    ("w009_csv_length.xml", [], "W009", [7, 22]),      # three values for two axes
 ]
 
 

@@ -8,7 +8,10 @@ run would find, and `workbench check` warns about:
   coordinates, or one per coordinate assigned to it (the task's coordinates
   among the assignment's ``coordinates``);
 - a ``bound_task``'s ``lower`` and ``upper``: one for all, or one per
-  coordinate of the task.
+  coordinate of the task;
+- a ``trajectory_script``'s limits (``max_velocity``, ``max_acceleration``,
+  ``max_jerk``): one for all, one per coordinate of the skill's first task (the
+  one it moves), or one per feature coordinate.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ def check(ctx: Context) -> Iterator[Warning_]:
             if skill.path in seen:
                 continue
             seen.add(skill.path)
+            yield from _trajectories(skill)
             for task in skill["tasks"]:
                 try:
                     chosen = conventions.selected(skill, task["coordinates"])
@@ -35,7 +39,8 @@ def check(ctx: Context) -> Iterator[Warning_]:
                 if task.is_a("bound_task"):
                     for end in ("lower", "upper"):
                         if end in task:
-                            yield from _length(task[end], chosen, "coordinate of the task")
+                            yield from _length(task[end], chosen, [],
+                                               "coordinate of the task")
                     continue
                 for assignment in task["controller_assignments"]:
                     controller = (assignment["controller"].content
@@ -46,13 +51,37 @@ def check(ctx: Context) -> Iterator[Warning_]:
                     own = assignment["coordinates"].value if "coordinates" in assignment \
                         else None
                     assigned = [c for c in chosen if own is None or c in own]
-                    yield from _length(controller["velocity"], assigned,
+                    yield from _length(controller["velocity"], assigned, [],
                                        "coordinate assigned to it")
 
 
-def _length(values: Parameter, coordinates: list[str], each: str) -> Iterator[Warning_]:
+_LIMITS = ("max_velocity", "max_acceleration", "max_jerk")
+
+
+def _trajectories(skill: Parameter) -> Iterator[Warning_]:
+    """A trajectory script's limits against the first task's coordinates (it moves that one)."""
+    tasks = list(skill["tasks"])
+    scripts = [s for s in skill["scripts"] if s.is_a("trajectory_script")]
+    if not tasks or not scripts:
+        return
+    try:
+        chosen = conventions.selected(skill, tasks[0]["coordinates"])
+    except WorkbenchError:
+        return  # an error of its own, reported by the strict check
+    every = conventions.feature_coordinates(skill)
+    for script in scripts:
+        for name in _LIMITS:
+            if name in script:
+                yield from _length(script[name], chosen, every, "coordinate of the task "
+                                   f"it moves, or one per feature coordinate ({len(every)})")
+
+
+def _length(values: Parameter, coordinates: list[str], every: list[str],
+            each: str) -> Iterator[Warning_]:
+    """W009 unless `values` has 1 value, one per coordinate, or one per `every` (if given)."""
     given = values.value
-    if given is None or len(given) in (1, len(coordinates)):
+    if not isinstance(given, list) or len(given) in (1, len(coordinates)) \
+            or (every and len(given) == len(every)):
         return
     source = values.explain().source
     where = source.where if source is not None and source.where else values.where
