@@ -145,3 +145,92 @@ def test_an_int_too_long_to_write_is_refused_and_one_just_short_of_it_is_kept(
     assert lib.export() == before
     with lib.temporary({"lin_motion.monitors.monitor.samples": 10**4299}):  # 4,300 digits
         assert "1" + "0" * 4299 in lib.export(["lin_motion"])
+
+
+def _file(folder: Path, *definitions: str) -> Path:
+    path = folder / "deep.xml"
+    path.write_text("<library>\n" + "\n".join(definitions) + "\n</library>\n")
+    return path
+
+
+def test_a_nested_holding_a_nested_reads_its_value(tmp_path: Path) -> None:
+    lib = wb.load(_file(tmp_path, '<clone id="x" prototype="nested"><clone prototype="nested">'
+                        '<clone prototype="float">1</clone></clone></clone>'))
+    assert lib["x"].value == 1.0  # it was "the value of x contains itself"
+
+
+def test_a_prototype_chain_longer_than_a_hundred_is_refused_at_the_first_too_long(
+        tmp_path: Path) -> None:
+    path = _file(tmp_path, '<clone id="c0" prototype="skill"/>', *(
+        f'<clone id="c{i}" prototype="c{i - 1}"><member id="monitors"/></clone>'
+        for i in range(1, 150)))
+    lib = wb.load(robot="panda")
+    before = lib.export()
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib.load(path)
+    first = err.value.problems[0]
+    assert first.message.startswith("the prototype chain of 'c")
+    assert "is longer than 100" in first.message
+    shown = wb.dsl.reader.display_path(path)
+    assert first.where is not None and first.where.startswith(f"{shown}:")
+    assert lib.export() == before
+
+
+@pytest.mark.parametrize("order", ["each after its prototype", "each before its prototype"])
+def test_a_type_holding_itself_through_600_prototypes_is_refused_when_read(
+        tmp_path: Path, order: str) -> None:
+    definitions = ['<clone id="d0" prototype="dictionary"><reference id="r" reference_id="robot"/>'
+                   '</clone>', *(f'<clone id="d{i}" prototype="dictionary"><clone id="c" '
+                                 f'prototype="d{i - 1}"/></clone>' for i in range(1, 600))]
+    if order == "each before its prototype":
+        definitions.reverse()
+    path = _file(tmp_path, *definitions)
+    lib = wb.load(path, robot="panda")  # each definition alone is two levels deep
+    problems = lib.check()  # it recursed through the prototypes until Python's stack ran out
+    assert problems and all(p.where and p.where.startswith(
+        f"{wb.dsl.reader.display_path(path)}:") for p in problems)
+    assert "is nested more than 64 parameters deep" in problems[0].message
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["d599"].value  # noqa: B018
+    assert "is nested more than 64 parameters deep" in err.value.message
+
+
+def test_a_file_nested_a_hundred_deep_is_refused_at_its_line(tmp_path: Path) -> None:
+    body = '<clone id="leaf" prototype="float">1</clone>'
+    for i in range(100):
+        body = f'<clone id="d{i}" prototype="dictionary">{body}</clone>'
+    path = _file(tmp_path, f'<clone id="x" prototype="dictionary">{body}</clone>')
+    with pytest.raises(wb.WorkbenchError) as err:
+        wb.load(path)
+    assert "is nested more than 64 parameters deep" in err.value.message
+    assert err.value.where == f"{wb.dsl.reader.display_path(path)}:2"
+
+
+def test_a_chain_of_600_references_is_refused_when_read(tmp_path: Path) -> None:
+    refs = "".join(f'<reference id="r{i}" reference_id="r{i + 1}"/>' for i in range(600))
+    path = _file(tmp_path, f'<clone id="x" prototype="dictionary">{refs}'
+                           '<clone id="r600" prototype="float">1</clone></clone>')
+    lib = wb.load(path)
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["x.r0"].value  # noqa: B018
+    assert "references and values read within one another" in err.value.message
+    assert err.value.where == f"{wb.dsl.reader.display_path(path)}:2"
+    problems = lib.check()
+    assert problems and "read within one another" in problems[0].message
+
+
+def test_600_dictionaries_each_holding_the_next_by_reference_are_refused_when_read(
+        tmp_path: Path) -> None:
+    path = _file(tmp_path, *(f'<clone id="t{i}" prototype="dictionary"><reference id="next" '
+                             f'reference_id="t{i + 1}"/></clone>' for i in range(600)),
+                 '<clone id="t600" prototype="dictionary"/>')
+    lib = wb.load(path)  # each value holds the next: reading it recursed without a bound
+    with pytest.raises(wb.WorkbenchError) as err:
+        lib["t0"].value  # noqa: B018
+    assert "references and values read within one another" in err.value.message
+    assert err.value.where is not None and err.value.where.startswith(
+        f"{wb.dsl.reader.display_path(path)}:")
+    expected: dict = {}
+    for _ in range(10):
+        expected = {"next": expected}
+    assert lib["t590"].value == expected  # ten deep reads as it did

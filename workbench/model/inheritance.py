@@ -55,13 +55,18 @@ def entry_chain(entry: Node, rest: Chain | None, global_chain: GlobalChain) -> C
 
 def dict_child(chain: Chain, key: str, global_chain: GlobalChain) -> Chain | None:
     """The chain of dictionary child `key`, or None when no layer defines it."""
-    for i, layer in enumerate(chain):
-        for e in layer.entries:
-            if e.id == key:
-                if e.tag == MEMBER:
-                    return entry_chain(e, dict_child(chain[i + 1:], key, global_chain),
-                                       global_chain)
-                return entry_chain(e, None, global_chain)
+    # `member` edits of the slot, most derived first, down to the definition they edit;
+    # a loop, not recursion: a chain may be as long as `store.MAX_CHAIN`
+    edits: list[Node] = []
+    for layer in chain:
+        e = next((e for e in layer.entries if e.id == key), None)
+        if e is None:
+            continue
+        if e.tag != MEMBER:
+            return (*edits, *entry_chain(e, None, global_chain))
+        edits.append(e)
+    if edits:  # the deepest edit has nothing to edit: its error
+        entry_chain(edits[-1], None, global_chain)
     return None
 
 
@@ -87,36 +92,35 @@ class Item:
 
 def list_items(chain: Chain, global_chain: GlobalChain) -> list[Item]:
     """The items of a list chain, inherited items first (§3.5)."""
-    if not chain:
-        return []
-    items = list_items(chain[1:], global_chain)
-    layer = chain[0]
-    if not layer.entries:
-        return items
-    by_id = {it.id: pos for pos, it in enumerate(items) if it.id is not None}
-    inherited = len(items)
-    for e in layer.entries:
-        if e.tag == MEMBER:
-            if e.index is not None:
-                pos = e.index
-                if not 0 <= pos < inherited:
+    items: list[Item] = []
+    for layer in reversed(chain):  # the primitive's first, the most derived last
+        if not layer.entries:
+            continue
+        by_id = {it.id: pos for pos, it in enumerate(items) if it.id is not None}
+        inherited = len(items)
+        for e in layer.entries:
+            if e.tag == MEMBER:
+                if e.index is not None:
+                    pos = e.index
+                    if not 0 <= pos < inherited:
+                        raise WorkbenchError(
+                            f"{e.describe()}: the prototype's list has {inherited} items",
+                            e.where)
+                elif e.id in by_id:
+                    pos = by_id[e.id]
+                else:
                     raise WorkbenchError(
-                        f"{e.describe()}: the prototype's list has {inherited} items",
-                        e.where)
-            elif e.id in by_id:
+                        f"{e.describe()} edits nothing: the prototype's list has no item "
+                        f"'{e.id}'", e.where)
+                items[pos] = Item(items[pos].id, entry_chain(e, items[pos].chain,
+                                                             global_chain))
+            elif e.id is not None and e.id in by_id and e.tag in (CLONE, TYPE):
                 pos = by_id[e.id]
+                items[pos] = Item(e.id, entry_chain(e, None, global_chain))
             else:
-                raise WorkbenchError(
-                    f"{e.describe()} edits nothing: the prototype's list has no item "
-                    f"'{e.id}'", e.where)
-            items[pos] = Item(items[pos].id, entry_chain(e, items[pos].chain, global_chain))
-        elif e.id is not None and e.id in by_id and e.tag in (CLONE, TYPE):
-            pos = by_id[e.id]
-            items[pos] = Item(e.id, entry_chain(e, None, global_chain))
-        else:
-            if e.id is not None:
-                by_id[e.id] = len(items)
-            items.append(Item(e.id, entry_chain(e, None, global_chain)))
+                if e.id is not None:
+                    by_id[e.id] = len(items)
+                items.append(Item(e.id, entry_chain(e, None, global_chain)))
     return items
 
 

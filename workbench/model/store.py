@@ -34,6 +34,10 @@ from ..errors import WorkbenchError
 from . import inheritance as inh
 from .builtin import meta_base, primitives
 
+# The most definitions a prototype chain holds (a skill's is about ten): a file of
+# thousands of clones, each the prototype of the next, would make every read walk them.
+MAX_CHAIN = 100
+
 # What a `Changed` record says happened.
 EDIT, UNDO, REDO, LOAD = "edit", "undo", "redo", "load"
 TEMPORARY, REVERT = "temporary", "revert"  # a temporary() block's edits, and their revert
@@ -141,6 +145,10 @@ class Definitions:
             nodes.append(node)
             if node.tag == PRIMITIVE:
                 break
+            if len(nodes) > MAX_CHAIN:  # reading walks the chain at every level: bound it
+                raise WorkbenchError(
+                    f"the prototype chain of '{name}' is longer than {MAX_CHAIN} "
+                    f"({' → '.join(list(seen)[:3])} → …)", nodes[0].where)
             current = node.proto or ""
         chain = tuple(nodes)
         self._chains[name] = chain

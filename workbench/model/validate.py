@@ -211,26 +211,36 @@ def _line(node: Node) -> str:
     return (node.where or "?").rsplit(":", 1)[-1]
 
 
-def _holds_references(lib: Owner, chain: inh.Chain, memo: dict[int, bool]) -> bool:
+# How deep `_node_refs` follows definitions within definitions (members, and the members
+# of the prototypes they clone) before it answers "may hold one": Python's stack is
+# about 1,000 calls, a file's nesting through prototypes has no bound of its own.
+_REFS_DEPTH = 200
+
+
+def _holds_references(lib: Owner, chain: inh.Chain, memo: dict[int, bool],
+                      depth: int = 0) -> bool:
     """Whether any definition of a chain, or of what it inherits, holds a reference.
 
     Values were parsed when loaded; a subtree without references has nothing
-    left to resolve, so the strict check need not walk it.
+    left to resolve, so the strict check need not walk it. Past `_REFS_DEPTH` the
+    answer is yes (the walk then goes in, and reading that deep is refused there).
     """
     for layer in chain:  # the memo is read inline (asked for every view entered)
         found = memo.get(id(layer))
         if found is None:
-            found = _node_refs(lib, layer, memo)
+            found = _node_refs(lib, layer, memo, depth)
         if found:
             return True
     return False
 
 
-def _node_refs(lib: Owner, node: Node, memo: dict[int, bool]) -> bool:
+def _node_refs(lib: Owner, node: Node, memo: dict[int, bool], depth: int = 0) -> bool:
     key = id(node)
     found = memo.get(key)
     if found is not None:
         return found
+    if depth > _REFS_DEPTH:
+        return True  # not remembered: nearer the top the same node may be answered
     memo[key] = False  # prototype cycles were refused at load
     found = node.ref is not None
     for e in node.entries:
@@ -238,9 +248,10 @@ def _node_refs(lib: Owner, node: Node, memo: dict[int, bool]) -> bool:
             break
         found = memo.get(id(e))
         if found is None:
-            found = _node_refs(lib, e, memo)
+            found = _node_refs(lib, e, memo, depth + 1)
         if not found and e.proto is not None and e.proto in lib.definitions:
-            found = _holds_references(lib, lib.definitions.chain(e.proto, e), memo)
+            found = _holds_references(lib, lib.definitions.chain(e.proto, e), memo,
+                                      depth + 1)
     memo[key] = found
     return found
 

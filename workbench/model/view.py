@@ -36,6 +36,9 @@ META_SLOT = "@meta"  # the slot of a parameter's meta dictionary
 # Marks of the reads in progress (a reference being resolved, a value being
 # computed), so that a cycle through references is refused, not recursed into.
 _READING: set[tuple[Any, ...]] = set()
+# Bounds on how deep a file makes reading recurse (Python's stack is ~1,000 calls, a level
+# here a few): parameters within parameters (also through prototypes), reads within reads.
+MAX_DEPTH, MAX_READS = 64, 100
 
 
 class Owner(Protocol):
@@ -64,7 +67,7 @@ class View:
     """
 
     __slots__ = ("enclosing", "slot", "via", "_lib", "_defs", "_chain", "_gen", "_kids",
-                 "_target", "_items", "_cached_value", "_path", "_names")
+                 "_target", "_items", "_cached_value", "_path", "_names", "_depth")
     enclosing: Self | None
     slot: Key
     via: Self | None
@@ -87,6 +90,12 @@ class View:
         put(self, "_path", None)
         put(self, "_names", None)
         put(self, "via", None)
+        depth = 0 if parent is None else parent._depth + 1
+        put(self, "_depth", depth)
+        if depth > MAX_DEPTH:
+            raise WorkbenchError(f"'{self.path}' is nested more than {MAX_DEPTH} parameters "
+                                 "deep (through its members or its prototypes' members)",
+                                 chain[0].where if chain else None)
 
     # ------------------------------------------------------------ where it is
     @property
@@ -165,6 +174,7 @@ class View:
         if mark in _READING:
             raise WorkbenchError(f"reference cycle through '{node.ref}' at {self.path}",
                                  node.where)
+        _too_deep(self.path, node.where)
         _READING.add(mark)
         try:
             target = resolve(self, node).resolved()
@@ -350,8 +360,11 @@ class View:
         res.layers()
         if res._cached_value is not _UNSET:
             return _copy(res._cached_value)
-        # a nested's child shares its path
-        mark = (id(self._defs), 1 if res.slot == NESTED_SLOT else 0, res.path)
+        # a nested's child shares its path (a nested in a nested too): count the hops
+        depth, v = 0, res
+        while v.slot == NESTED_SLOT and v.enclosing is not None:
+            depth, v = depth + 1, v.enclosing
+        mark = (id(self._defs), depth, res.path)
         if mark in _READING:  # a container whose value contains itself
             raise WorkbenchError(f"the value of {res.path} contains itself (through a "
                                  "reference)", res.where)
@@ -410,6 +423,13 @@ class View:
             return len(res.keys())
         value = res.value
         return len(value) if isinstance(value, list) else 0
+
+
+def _too_deep(path: str, where: str | None) -> None:  # a chain of references, values in it
+    if len(_READING) >= MAX_READS:
+        raise WorkbenchError(f"reading {path} needs more than {MAX_READS} references and "
+                             "values read within one another (a chain of references this "
+                             "long is refused)", where)
 
 
 class _Unset:
