@@ -41,7 +41,7 @@ TRIPS = [
     ("w002_never_ends.xml", [], "W002", [11, 34, 43]),  # what waits for, or never ends
     ("w003_unhandled_event.xml", [], "W003", [24]),    # the state whose succeeded is unhandled
     ("w004_never_fires.xml", [], "W004", [9, 19, 29]),  # misspelt, unreached, hidden
-    ("w005_same_priority.xml", [], "W005", [9]),       # the second task on z
+    ("w005_same_priority.xml", [], "W005", [9, 20]),   # a task, a bound after one
     ("w006_unknown_frame.xml", ["--scene", "tabletop"], "W006", [5, 19]),  # hole, a list
     ("w007_no_gain.xml", [], "W007", [11]),            # gain 0 (orientation's 5 stays)
     ("w008_unread.xml", [], "W008", [8, 10]),          # speed nobody reads; spare_height

@@ -69,13 +69,17 @@ CODES: dict[str, Code] = {c.code: c for c in (
     Code("W005", "two tasks at the same priority constrain the same coordinate",
          "Two tasks of one skill constrain the same coordinate. A skill is one priority "
          "level (a concurrency orders its sub-skills by priority: the paper, section IV); "
-         "the workbench solves a skill's tasks one below the other, so the later task never "
-         "acts on the shared coordinates. bound_task inequalities are not concerned.",
-         "Half of what the skill says is ignored without a word: the later task's desired "
-         "values on those coordinates are never reached.",
-         "Constrain each coordinate in one task (select them with 'coordinates'), or put "
-         "the tasks into sub-skills of a concurrency_skill, whose order is their "
-         "priority."),
+         "the workbench solves a skill's tasks one below the other, and the skill's errors "
+         "of a coordinate (what its monitors read) are those of its last task on it. So a "
+         "later task never acts on the shared coordinates, and a bound_task after a task is "
+         "sacrificed to it whenever they disagree. A bound before a task (the task moving "
+         "within it) is the bounded motion and is not warned about.",
+         "The monitors read the later task's error: a motion that arrives where the first "
+         "task takes it never ends (it times out), and a bound after it reads zero error "
+         "inside its interval, so the skill may end at once, far from its target.",
+         "Constrain each coordinate in one task (select them with 'coordinates'), put a "
+         "bound first, or put the tasks into sub-skills of a concurrency_skill, whose "
+         "order is their priority."),
     Code("W006", "a frame the scene does not have",
          "With --scene NAME: a frame parameter (tool, target, a chain's base or tip, a "
          "script's or monitor's frame) names a frame that is neither in the scene's frame "

@@ -2,12 +2,18 @@
 
 The paper prioritizes a concurrency's sub-skills by their order (section IV;
 DESIGN §6): a skill is one priority level, and its tasks share it. The
-workbench solves them one below the other in their order, so of two tasks of
-one skill that constrain the same coordinate the later one never acts on it
--- an equal priority that silently is not. Tasks of different skills (a
-``hold_pose`` below a motion) are at different levels by design and not
-warned about; nor is a ``bound_task``, whose inequality rows coexist with a
-task on the same coordinate.
+workbench solves them one below the other in their order, and a skill's
+errors (what its monitors read) of a coordinate are those of its last task
+on it. So, of two tasks of one skill on the same coordinate:
+
+- a later task never acts on it (the earlier one fixes its velocity), and
+  the monitors read the later task's error, not the earlier one's;
+- a ``bound_task`` after a task is sacrificed to it whenever they disagree,
+  and the monitors read the bound's error (zero inside its interval);
+- a bound *before* a task is the bounded motion (the task moves within the
+  bound) and is not warned about; nor are tasks of different skills (a
+  ``hold_pose`` below a motion in a concurrency), at different levels by
+  design.
 """
 
 from __future__ import annotations
@@ -26,24 +32,30 @@ def check(ctx: Context) -> Iterator[Warning_]:
             if skill.path in seen:
                 continue
             seen.add(skill.path)
-            earlier: list[tuple[str, set[str]]] = []
+            earlier: list[tuple[str, set[str]]] = []  # the equality tasks before
+            every = conventions.feature_coordinates(skill)
             for task in skill["tasks"]:
-                if task.is_a("bound_task"):
-                    continue
                 try:
                     chosen = set(conventions.selected(skill, task["coordinates"]))
                 except WorkbenchError:
                     continue  # an error of its own, reported by the strict check
                 name = str(task.id or task.path)
+                bound = task.is_a("bound_task")
                 for other, coordinates in earlier:
-                    both = [c for c in conventions.feature_coordinates(skill)
-                            if c in chosen & coordinates]
+                    both = [c for c in every if c in chosen & coordinates]
                     if both:
+                        said = ", ".join(both)
+                        what = (f"the bound '{name}' is sacrificed to '{other}' whenever they "
+                                f"disagree, and the skill's monitors read the bound's error "
+                                f"of {said}" if bound else
+                                f"'{name}' never acts on {said}, and the skill's monitors "
+                                f"read its error, not the error of '{other}'")
                         yield Warning_(
                             "W005", f"tasks '{other}' and '{name}' of {skill.path} share its "
-                            f"priority and both constrain {', '.join(both)}: '{name}' never "
-                            "acts on them (constrain each coordinate once, or move one task "
+                            f"priority and both constrain {said}: {what} (constrain each "
+                            "coordinate in one task, put a bound first, or move one task "
                             "into a sub-skill of a concurrency, ordered by priority)",
                             task.where)
                         break
-                earlier.append((name, chosen))
+                if not bound:
+                    earlier.append((name, chosen))
