@@ -17,7 +17,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import workbench as wb  # noqa: E402
-from benchmarks.bench_soak import SOAK, soak  # noqa: E402
+from tests.helpers.soak import SOAK, soak  # noqa: E402
 from workbench.errors import WorkbenchError  # noqa: E402
 from workbench.execution import plots  # noqa: E402
 from workbench.execution.trace import WINDOW, Trace  # noqa: E402
