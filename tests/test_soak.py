@@ -118,6 +118,25 @@ def test_a_trace_window_that_is_not_a_whole_number_of_cycles_is_refused_at_the_c
     assert trace.window == WINDOW
 
 
+def test_a_session_made_with_a_trace_window_keeps_that_many_cycles_in_each_run(
+        library: wb.Library) -> None:
+    s = wb.Session(library, scene="tabletop", trace_window=200)
+    for _ in range(2):
+        result = s.run("soak", timeout=2.0 - DT / 2)
+        assert 200 <= len(result.trace) < 220 and result.trace.cycles == 500
+    assert repr(result).endswith(f"; trace: the last {len(result.trace)} of 500 cycles>")
+    everything = wb.Session(library, scene="tabletop", trace_window=None)
+    assert len(everything.run("soak", timeout=2.0 - DT / 2).trace) == 500
+
+
+@pytest.mark.parametrize("window", [0, 1.5, "all"])
+def test_a_session_trace_window_that_is_not_a_whole_number_is_refused_at_the_callers_line(
+        library: wb.Library, window: object) -> None:
+    with pytest.raises(WorkbenchError, match="trace window") as err:
+        wb.Session(library, scene="tabletop", trace_window=window)  # type: ignore[arg-type]
+    assert err.value.where == f"{HERE}:{err.tb.tb_lineno}"
+
+
 def test_the_rows_of_a_windowed_trace_are_those_of_the_same_cycles_of_a_full_one(
         library: wb.Library) -> None:
     full = windowed(wb.Session(library, scene="tabletop"), None, 4.0).trace

@@ -37,6 +37,7 @@ from .coordination.events import ERROR, SUCCEEDED
 from .errors import WorkbenchError
 from .execution.control_loop import ControlLoop
 from .execution.result import RunResult
+from .execution.trace import WINDOW, checked_window
 from .kinematics import FrameTree
 from .model import Library, Parameter
 
@@ -55,6 +56,8 @@ class Session:
             ``sequential`` (a cascade of QPs) or ``weighted`` (the same tasks
             through one ``mink.solve_ik``, for comparison).
         viewer: a `wb.Viewer` to draw the session in (also settable later).
+        trace_window: the cycles each run's trace keeps, the last ones (None: all;
+            `workbench.execution.trace`).
         robot_options: passed to `MujocoRobot` (noise, bias, seed, peripherals).
     """
 
@@ -62,7 +65,7 @@ class Session:
                  perturb: dict[str, tuple[float, float, float]] | None = None,
                  realtime: bool = False, robot: str | None = None,
                  method: str = "hierarchical", viewer: Any = None,
-                 **robot_options: Any) -> None:
+                 trace_window: int | None = WINDOW, **robot_options: Any) -> None:
         from .robot.description import RobotDescription
         from .robot.mujoco_driver import MujocoRobot
         from .sim.scene import build_kinematic_model, list_scenes
@@ -86,6 +89,8 @@ class Session:
         if method not in METHODS:
             raise WorkbenchError(f"solver method '{method}'{_did_you_mean(method, METHODS)}: "
                                  f"use {', '.join(METHODS)}", where)
+        self.trace_window = checked_window(trace_window)
+        """The cycles each run's trace keeps (read when a run starts)."""
         self.scene = scene
         self.perturb = dict(perturb or {})  # what a result's setup says it ran with
         description = RobotDescription.from_parameter(self.robot_param)
@@ -221,6 +226,7 @@ class Session:
         with self.tree.without_temporary_frames(reset):
             runner = ControlLoop(param, self.robot_param, self.robot, self.tree,
                                  method=self.method)
+            runner.trace.window = self.trace_window
             wanted = {breakpoints} if isinstance(breakpoints, str) else set(breakpoints)
             known = events_of(runner.root)
             unknown = sorted(wanted - known)

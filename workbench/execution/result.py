@@ -158,5 +158,6 @@ class RunResult:
 
     def __repr__(self) -> str:
         ended = f"ended with '{self.event}'" if self.event else self.status
+        kept = self.trace.kept()  # a long run's trace keeps its last cycles
         return (f"<RunResult {ended} after {self.sim_time:.3f} s simulated, {self.cycles} cycles, "
-                f"{self.realtime_factor:.1f}× real time>")
+                f"{self.realtime_factor:.1f}× real time" + (f"; trace: {kept}>" if kept else ">"))

@@ -107,7 +107,7 @@ class Trace:
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name == "window":  # refused where it is set, not cycles later in append
-            value = _checked_window(value)
+            value = checked_window(value)
         object.__setattr__(self, name, value)
 
     def append(self, time: float, path: str, q: np.ndarray, qdot: np.ndarray,
@@ -227,7 +227,12 @@ class Trace:
                              f"{', '.join(known) or 'none'}", caller_place())
 
 
-def _checked_window(value: Any) -> int | None:
+def checked_window(value: Any) -> int | None:
+    """`value` as a trace window (a whole number of cycles, 1 or more, or None).
+
+    Raises:
+        WorkbenchError: at the Python caller's line, for anything else.
+    """
     if value is None:
         return None
     if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
