@@ -9,6 +9,7 @@ fresh library's export is the same text again.
 
 from __future__ import annotations
 
+import functools
 import sys
 import tempfile
 from pathlib import Path
@@ -85,19 +86,25 @@ def reading(view: wb.Parameter) -> dict[str, Any]:
     return out
 
 
+@functools.cache
+def children_for(declared: str) -> list[str]:
+    """What a nested parameter holding a `declared` may be given: the library's kinds of it."""
+    return [i for i in BASE.ids() if BASE[i].is_a(declared)]
+
+
 def relative(path: str, top: str) -> str:
     return path[len(top) + 1:]
 
 
-@settings(deadline=None, derandomize=True, database=None, max_examples=40,
+@settings(deadline=None, derandomize=True, database=None, max_examples=80,
           suppress_health_check=[HealthCheck.too_slow])
 @given(st.data())
 def test_random_clone_and_edit_sequences_read_the_same_after_a_round_trip_through_xml(
         data: st.DataObject) -> None:
     lib = wb.load(library=True, robot="panda")
     made: list[str] = []
-    for step in range(data.draw(st.integers(1, 5), label="steps")):
-        action = data.draw(st.sampled_from(["clone", "set", "set", "nested"]) if made
+    for step in range(data.draw(st.integers(1, 6), label="steps")):
+        action = data.draw(st.sampled_from(["clone", "set", "set", "nested", "nested"]) if made
                            else st.just("clone"), label="action")
         if action == "clone":
             proto = data.draw(st.sampled_from(PROTOTYPES + made), label="prototype")
@@ -130,7 +137,7 @@ def test_random_clone_and_edit_sequences_read_the_same_after_a_round_trip_throug
             if not paths:
                 continue
             path, declared = data.draw(st.sampled_from(paths), label="nested")
-            candidates = [i for i in lib.ids() if lib[i].is_a(declared)]
+            candidates = children_for(declared)
             try:
                 lib[path] = data.draw(st.sampled_from(candidates), label="child")
             except wb.WorkbenchError:
