@@ -97,8 +97,11 @@ def test_the_unread_top_level_value_is_warned_about_too(
         "references it" in err
 
 
-def test_the_shipped_library_raises_no_warning(capsys: pytest.CaptureFixture[str]) -> None:
-    status, out, err = check(capsys, "skills")
+@pytest.mark.parametrize("args", [["skills"], ["skills/core", "--library", "core"],
+                                  ["skills/library", "--library", "core"]])
+def test_the_shipped_library_raises_no_warning(capsys: pytest.CaptureFixture[str],
+                                               args: list[str]) -> None:
+    status, out, err = check(capsys, *args, "--strict")
     assert status == 0 and err == ""
     assert out.startswith("ok: ") and "warnings" not in out
 

@@ -29,9 +29,7 @@ shipped library checks in a fraction of a second.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
-from pathlib import Path
 
-from .. import SKILLS
 from ..errors import Problems, WorkbenchError
 from ..instantiate import implementation_class
 from ..model import Library, Parameter, children_of, conventions, walk
@@ -87,24 +85,14 @@ def warnings(lib: Library, ids: list[str], scene: str | None = None) -> list[War
 
 
 def _required(ctx: Context) -> Iterator[Warning_]:
-    """W001 for every skill given missing a required value, but for templates: a skill
-    some definition uses as its prototype, or one of the library's core and skill library."""
+    """W001 for every skill given missing a required value, but for templates."""
     for view in ctx.skills():
-        if view.id in ctx.prototypes or _template(ctx.lib, str(view.id)):
+        if ctx.template(str(view.id)):
             continue
         for err in ctx.missing(view):
             yield Warning_("W001", f"{err.message}: {view.id} cannot run as it is", err.where)
 
 
-def _template(lib: Library, name: str) -> bool:
-    """A skill of the library's core or its skill library (skills/core, skills/library)."""
-    node = lib.definitions.get(name)
-    where = (node.where or "") if node is not None else ""
-    file = Path(where.rsplit(":", 1)[0]).resolve() if where else None
-    return file is not None and any(d in file.parents for d in _TEMPLATE_DIRS)
-
-
-_TEMPLATE_DIRS = (SKILLS.resolve() / "core", SKILLS.resolve() / "library")
 _CHECKS: tuple[Callable[[Context], Iterable[Warning_]], ...] = (
     _required, ending.check, transitions.unhandled, transitions.never_fire, priorities.check,
     frames.check, gains.check, unread.check, lengths.check)

@@ -6,8 +6,10 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
+from pathlib import Path
 from typing import TYPE_CHECKING
 
+from .. import SKILLS
 from ..dsl.node import Node
 from ..errors import WorkbenchError
 from ..model import Library, Parameter, walk
@@ -16,6 +18,8 @@ from .events import Events
 
 if TYPE_CHECKING:
     from ..kinematics.frames import FrameTree
+
+_TEMPLATE_DIRS = (SKILLS.resolve() / "core", SKILLS.resolve() / "library")
 
 
 @dataclass
@@ -83,6 +87,18 @@ class Context:
     def prototypes(self) -> set[str]:
         """Global names some other definition uses as its prototype."""
         return {n.proto for nodes in self.nodes.values() for n in nodes if n.proto is not None}
+
+    def template(self, name: str) -> bool:
+        """A skill made to be cloned: some definition uses it as its prototype, or it is
+        one of the library's core or skill library (skills/core, skills/library)."""
+        if name in self.prototypes:
+            return True
+        node = self.lib.definitions.get(name)
+        where = (node.where or "") if node is not None else ""
+        if not where:
+            return False
+        file = Path(where.rsplit(":", 1)[0]).resolve()
+        return any(d in file.parents for d in _TEMPLATE_DIRS)
 
     def derives_from(self, name: str, prototype: str) -> bool:
         """Whether the top-level `name`'s prototype chain holds `prototype`."""

@@ -1,9 +1,10 @@
 """W002: a skill that can never end, read with `events.ending_events`.
 
 Checked for a top-level skill that could run as it is (no required value
-left undefined: a template waits for its clones) and that no definition uses
-as a prototype (a skill made to run beside others, as ``hold_pose`` in a
-concurrency, is a prototype; its clones are checked where they are given).
+left undefined: a template waits for its clones) and that is no template (no
+definition uses it as its prototype, and it is not one of the library's core
+and skill library): a skill made to run beside others, as ``hold_pose`` in a
+concurrency, is a prototype; its clones are checked where they are given.
 The warning is placed at what stops it: the plain skill without a monitor
 that a sequence waits for, or the concurrency or statechart none of whose
 ways out can happen.
@@ -20,7 +21,7 @@ from .events import chart, ending_events, kind
 
 def check(ctx: Context) -> Iterator[Warning_]:
     for skill in ctx.skills():
-        if skill.id in ctx.prototypes or ctx.missing(skill):
+        if ctx.template(str(skill.id)) or ctx.missing(skill):
             continue
         if ending_events(skill, ctx.events) != frozenset():
             continue
