@@ -30,8 +30,9 @@ CODES: dict[str, Code] = {c.code: c for c in (
          "Give the parameter a value in the clone (<member id=\"target\">component_1"
          "</member>), or leave the skill as a template that other skills clone."),
     Code("W002", "a skill that can never end",
-         "A top-level skill that could run as it is (no required value undefined) and that no "
-         "definition uses as its prototype has no way to end: no monitor it reaches raises "
+         "A top-level skill that could run as it is (no required value undefined) and is no "
+         "template (no definition uses it as its prototype, and it is not one of "
+         "skills/core and skills/library) has no way to end: no monitor it reaches raises "
          "an event. A plain skill ends by its monitors; a sequence reaches a sub-skill only "
          "when the ones before it can succeed, and ends with the last one's succeeded (or "
          "any other event of a sub-skill it reaches); a concurrency ends with any event of "
