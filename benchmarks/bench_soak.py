@@ -7,7 +7,7 @@ twice: as a session runs it (recorded for replay: the viewer's frames kept
 by the session) and without the recording (the control loop and its trace
 alone). An observer of the control loop notes the process's CPU time
 (``time.process_time``: the machine is shared, the wall clock counts the
-other processes) every 100 cycles, and the resident memory (RSS, after a
+other processes) every 20 cycles, and the resident memory (RSS, after a
 full garbage collection) at the end of the first 10,000 cycles and at the
 end.
 
@@ -17,7 +17,7 @@ window and dropped cycles, the recording's frames, and, last, one JSON line:
 10,000 cycles, in MB of 2**20 bytes (``memory_basis``: ``rss``);
 ``slowdown_pct``: the mean CPU time of a cycle over the last 10,000 cycles
 against the first 10,000, in %; ``slowdown_best_pct``: the same with each
-span's fastest block of 100 cycles (what the machine's load disturbs least:
+span's fastest block of 20 cycles (what the machine's load disturbs least:
 what the test holds to) -- of the recorded run, and the same three of the
 run without recording under ``unrecorded``. Goals: growth <= 10 MB,
 slowdown <= 5 %.

@@ -52,7 +52,8 @@ def test_a_looping_statechart_runs_100000_cycles_within_10_mb_and_5_percent_cpu_
     """400 s simulated at 250 Hz in one process, without the session's recording (its
     frames are the viz's to bound): RSS grows at most 10 MB from cycle 10,000 to the
     end, and the last 10,000 cycles take at most 5 % more CPU time than the first
-    10,000 (each span's fastest block of 1,000 cycles: the machine is shared)."""
+    10,000 (each span's fastest block of 20 cycles, shorter than the scheduler's time
+    slice: the machine is shared, and the fastest block is the least disturbed)."""
     run = soak(100_000, recorded=False)
     trace = run.result.trace
     assert run.result.cycles == 100_000 and trace.cycles == 100_000

@@ -17,11 +17,13 @@ import psutil
 
 import workbench as wb
 from workbench.execution.control_loop import ControlLoop
+from workbench.execution.trace import WINDOW
 from workbench.viz.recording import Recorder
 
 SOAK = Path(__file__).resolve().parent.parent / "data" / "soak.xml"
-BLOCK = 100
-"""Cycles between two readings of the CPU clock."""
+BLOCK = 20
+"""Cycles between two readings of the CPU clock: a block (~3 ms) is shorter than the
+scheduler's time slice, so some run undisturbed by the other processes."""
 SPAN = 10_000
 """The first and the last this many cycles are compared."""
 
@@ -74,17 +76,17 @@ def _rss() -> int:
 
 
 def soak(cycles: int = 100_000, rate: float = 250.0, *, recorded: bool = True,
-         trace_window: int | None | str = "default", trace_alloc: bool = False) -> Soak:
+         trace_window: int | None = WINDOW, trace_alloc: bool = False) -> Soak:
     """Run ``soak`` for `cycles` cycles in a new session and measure it (module doc).
 
     `recorded`: with the session's recording of the run (the frames a replay
     draws); without it, only the control loop and its trace. `trace_window`:
-    the trace's window for this run (``"default"``: `workbench.execution.trace.WINDOW`).
+    the session's ``trace_window``.
     """
     if cycles < 2 * SPAN or cycles % BLOCK:
         raise ValueError(f"cycles: a multiple of {BLOCK}, at least {2 * SPAN}")
     lib = wb.load(SOAK, library=True, robot="panda")
-    s = wb.Session(lib, scene="tabletop", rate=rate)
+    s = wb.Session(lib, scene="tabletop", rate=rate, trace_window=trace_window)
     out = Soak(cycles, rate)
     last = [time.process_time()]
 
@@ -104,8 +106,6 @@ def soak(cycles: int = 100_000, rate: float = 250.0, *, recorded: bool = True,
     runner = s.start("soak")
     if not recorded:
         runner.observers = [o for o in runner.observers if not isinstance(o, Recorder)]
-    if trace_window != "default":
-        runner.trace.window = trace_window  # type: ignore[assignment]
     runner.observers.append(observe)
     if trace_alloc:
         tracemalloc.start(8)
