@@ -20,7 +20,7 @@ from tests.helpers.fuzz import Source, mutant, sources, time_bound, unload, unpl
 from workbench.model.validate import check_references
 
 SOURCES = sources()
-CASES = 3_600  # with the edits' cases, over 5,000 (issue 14)
+CASES = 3_000  # with the edits' 2,000: 5,000 (issue 14)
 SECONDS_PER_CASE = 5.0  # far beyond the slowest case seen (~0.1 s): only a hang trips it
 
 

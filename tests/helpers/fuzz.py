@@ -116,7 +116,8 @@ def tree_mutation(draw: st.DrawFn, root: etree._Element) -> str:
     els = _elements(root)
     el = draw(st.sampled_from(els))
     op = draw(st.sampled_from(["delete", "duplicate", "move", "attr", "drop_attr", "text",
-                               "tag", "nest", "tail", "children_shuffle", "huge_list"]))
+                               "tag", "nest", "tail", "children_shuffle", "huge_list",
+                               "long_chain"]))
     parent = el.getparent()
     if op in ("delete", "duplicate", "move", "tail") and parent is None:
         op = "attr"
@@ -165,7 +166,30 @@ def tree_mutation(draw: st.DrawFn, root: etree._Element) -> str:
     elif op == "huge_list":
         n = draw(st.sampled_from([1_000, 50_000]))
         el.text = ", ".join([draw(st.sampled_from(["1e308", "1", "x", "true"]))] * n)
+    elif op == "long_chain":  # many definitions, each standing on the one before
+        n = draw(st.sampled_from([3, 40, 150]))  # beyond each bound (100 prototypes, …)
+        how = draw(st.sampled_from(["clones", "references", "holders"]))
+        _long_chain(root, el, how, n)
     return f"{op} <{el.tag}> at line {el.sourceline}"
+
+
+def _long_chain(root: etree._Element, el: etree._Element, how: str, n: int) -> None:
+    """Append `n` definitions that stand on each other: clones of clones of a top-level
+    definition (each editing a member), references to references, dictionaries each
+    holding a clone of the one before."""
+    tops = [e for e in root if isinstance(e.tag, str) and e.get("id")]
+    base = tops[0].get("id") if tops else "dictionary"
+    member = next((e.get("id") for e in el if isinstance(e.tag, str) and e.get("id")), "x")
+    for i in range(n):
+        if how == "clones":
+            new = etree.SubElement(root, "clone", id=f"fz{i}",
+                                   prototype=f"fz{i - 1}" if i else base)
+            etree.SubElement(new, "member", id=member)
+        elif how == "references":
+            etree.SubElement(el, "reference", id=f"fz{i}", reference_id=f"fz{i + 1}")
+        else:
+            new = etree.SubElement(root, "clone", id=f"fz{i}", prototype="dictionary")
+            etree.SubElement(new, "clone", id="held", prototype=f"fz{i - 1}" if i else base)
 
 
 def _xml_safe(text: str) -> str:
@@ -212,7 +236,10 @@ class Hang(Exception):
 @contextmanager
 def time_bound(seconds: float) -> Iterator[None]:
     """Fail a case that runs longer than `seconds` (a hang), by SIGALRM."""
+    fired: list[bool] = []
+
     def alarm(signum: int, frame: object) -> None:
+        fired.append(True)
         raise Hang(f"no answer within {seconds} s")
 
     old = signal.signal(signal.SIGALRM, alarm)
@@ -222,6 +249,8 @@ def time_bound(seconds: float) -> Iterator[None]:
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
+    if fired:  # raised where it was swallowed (a gc callback): the case still fails
+        raise Hang(f"no answer within {seconds} s")
 
 
 def unplaced(err: wb.WorkbenchError) -> list[str]:
