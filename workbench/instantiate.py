@@ -19,7 +19,7 @@ must be defined in an allowed package, not merely imported into one (a
 component module's ``Path`` is pathlib's).
 
 A parameter naming a file to write (a log script's ``file``) goes through
-`output_path`: from a DSL file only a relative path below the working folder.
+`output_path`: from a DSL file only a file below the working folder.
 
 A skill's spec (`workbench.spec`) records each class as an `Implementation`
 (module and class names, checked here): a worker process that receives the
