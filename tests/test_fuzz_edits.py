@@ -73,6 +73,7 @@ ODD = st.sampled_from([
     "monitor", "lin_motion",
 ])
 VALUES = st.one_of(SCALARS, st.lists(SCALARS, max_size=4), ODD)
+VIEWS = ["lib:force_controller", "lib:lin_motion", "lib:monitor", "lib:float"]
 
 
 @st.composite
@@ -119,6 +120,10 @@ def _clone(lib: wb.Library, path: str, value: Any, new_id: Any) -> None:
 
 def _lib_clone(lib: wb.Library, path: str, value: Any, new_id: Any) -> None:
     lib.clone(new_id, path.split(".")[0].split("[")[0], **{_relative(path): value})
+
+
+def _sub_clone(lib: wb.Library, path: str, value: Any, new_id: Any) -> None:
+    lib[path].clone(new_id, tool=value)
 
 
 def _group(lib: wb.Library, path: str, value: Any, other: str, second: Any) -> None:
@@ -191,13 +196,16 @@ def _one_edit(lib: wb.Library, paths: list[str], data: st.DataObject) -> int:
 
     What an edit may change is its paths' top-level parameters and a new clone: those
     are compared (the test compares the whole library once the case is undone)."""
-    op = data.draw(st.sampled_from([*SIMPLE, "clone", "lib_clone", "group", "temporary"]))
+    op = data.draw(st.sampled_from([*SIMPLE, "clone", "lib_clone", "sub_clone", "group",
+                                    "temporary"]))
     path = data.draw(a_path(paths))
-    value = data.draw(VALUES)
+    value = data.draw(VALUES | st.sampled_from(VIEWS))
+    if isinstance(value, str) and value in VIEWS:  # a top-level parameter given as the value
+        value = lib[value.removeprefix("lib:")]
     if op in ("attribute", "parent_item") and "." not in path:
         op = "item"  # a top-level parameter has no parent to set it on
     extra: tuple[Any, ...] = ()
-    if op in ("clone", "lib_clone"):
+    if op in ("clone", "lib_clone", "sub_clone"):
         extra = (data.draw(NEW_IDS),)
     elif op in ("group", "temporary"):
         extra = (data.draw(a_path(paths)), data.draw(VALUES))
@@ -213,8 +221,8 @@ def _one_edit(lib: wb.Library, paths: list[str], data: st.DataObject) -> int:
         if op in SIMPLE:
             lines = _lines(SIMPLE[op])
             SIMPLE[op](lib, path, value)
-        elif op in ("clone", "lib_clone"):
-            helper = _clone if op == "clone" else _lib_clone
+        elif op in ("clone", "lib_clone", "sub_clone"):
+            helper = {"clone": _clone, "lib_clone": _lib_clone, "sub_clone": _sub_clone}[op]
             lines = _lines(helper)
             helper(lib, path, value, *extra)
         else:
