@@ -55,6 +55,8 @@ def test_a_looping_statechart_runs_100000_cycles_within_10_mb_and_5_percent_cpu_
     10,000 (each span's fastest block of 20 cycles, shorter than the scheduler's time
     slice: the machine is shared, and the fastest block is the least disturbed)."""
     run = soak(100_000, recorded=False)
+    assert run.memory_growth_mb <= 10.0, run.summary()
+    assert run.slowdown_best_pct <= 5.0, run.summary()
     trace = run.result.trace
     assert run.result.cycles == 100_000 and trace.cycles == 100_000
     assert len(trace) == WINDOW and trace.dropped == 100_000 - WINDOW
@@ -63,8 +65,6 @@ def test_a_looping_statechart_runs_100000_cycles_within_10_mb_and_5_percent_cpu_
     assert len(trace.events) > 500
     assert trace.events[0][1:] == ("soak.skills.up", "succeeded")
     assert trace.events[-1][0] > 395.0
-    assert run.memory_growth_mb <= 10.0, run.summary()
-    assert run.slowdown_best_pct <= 5.0, run.summary()
 
 
 def test_a_trace_window_of_500_cycles_keeps_the_last_ones_and_counts_those_dropped(
