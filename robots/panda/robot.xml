@@ -15,6 +15,8 @@
     <member id="velocity_limit">2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61</member>
     <member id="effort_limit">87, 87, 87, 87, 12, 12, 12</member>
     <member id="acceleration_limit">15, 7.5, 10, 12.5, 15, 20, 20</member>
+    <!-- the safety stop on the tared wrist force (N): the workbench's choice, not a datasheet value -->
+    <member id="max_contact_force">150</member>
     <member id="sensor">
       <member id="site">ft_site</member>
       <member id="force">ft_force</member>

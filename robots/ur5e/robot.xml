@@ -15,6 +15,8 @@
     <member id="velocity_limit">3.1416, 3.1416, 3.1416, 3.1416, 3.1416, 3.1416</member>
     <member id="effort_limit">150, 150, 150, 28, 28, 28</member>
     <member id="acceleration_limit">10, 10, 10, 15, 15, 15</member>
+    <!-- the safety stop on the tared wrist force (N): the workbench's choice, not a datasheet value -->
+    <member id="max_contact_force">150</member>
     <member id="sensor">
       <member id="site">ft_site</member>
       <member id="force">ft_force</member>

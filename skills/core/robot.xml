@@ -22,6 +22,11 @@
           <member id="description">Joint acceleration bounds (rad/s²) on the commanded joint velocity (undefined: none)</member>
         </meta>
       </type>
+      <type id="max_contact_force" prototype="float">
+        <meta>
+          <member id="description">Global safety limit (N) on the force the wrist sensor reads (tared at the run's start): a cycle reading more commands zero velocity and ends the run with force_limit_exceeded (undefined: no limit)</member>
+        </meta>
+      </type>
       <type id="sensor" prototype="dictionary">
         <meta><member id="description">The wrist force/torque sensor: its site and MuJoCo sensor names</member></meta>
         <data>

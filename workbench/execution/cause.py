@@ -4,15 +4,22 @@ The control loop asks here once the run has ended: `cause_of_event` for an event
 monitor, a composite skill or the solver raised, `cause_of_fault` for an
 exception of a skill's start, step or stop (the innermost script, monitor or
 skill of the tree in the traceback is the culprit).
+
+`solve_failure` says why a solve failed, for its status. The causes of the
+loop's safety checks (a reading, the force limit) are made in
+`workbench.execution.safety`.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from ..coordination import ERROR, Raised, Skill
 from ..errors import WorkbenchError
 from .result import Cause
+from .safety import when
 
 
 def label_path(skill: Skill) -> str:
@@ -59,3 +66,18 @@ def cause_of_fault(root: Skill, err: Exception, time: float) -> Cause:
         detail = f"{type(err).__name__}: {err}"
     name = skill.label if kind == "skill" else obj.name
     return Cause(kind, ERROR, label_path(skill), time, name, obj.path, where, detail)
+
+
+def solve_failure(order: list[tuple[Skill, Any]], status: str, index: int,
+                  time: float) -> str:
+    """A failed solve's status with the cycle, and the tasks whose rows are not finite
+    (a controller's or a loop's NaN, what the solver cannot say)."""
+    culprits = []
+    for _skill, task in order:
+        rows = (getattr(task, "velocity", None), getattr(task, "jacobian", None))
+        if any(r is not None and not np.isfinite(r).all() for r in rows):
+            place = f" ({task.where})" if getattr(task, "where", None) else ""
+            culprits.append(f"task '{task.name}'{place}")
+    found = f"; not finite: the rows of {', '.join(culprits)}" if culprits else ""
+    return f"{status}{found} {when(index, time)}"
+

@@ -5,7 +5,9 @@ a method of its own (what it reads and what it changes in its docstring):
 
 1. **read** (`_read`): the robot's state (q, q̇, wrench, digital inputs) into
    the cycle -- the controller sees only what `RobotInterface.read` gives,
-   never the plant;
+   never the plant -- and checked (`workbench.execution.safety`): a reading
+   refused (not finite, a joint jump, the force limit) or a read that raised ends
+   the run at once, as `_fail` does (`_halt`);
 2. **evaluate** (`_evaluate`): the frame tree is posed at q; every active
    skill evaluates its kinematic loops and updates its tasks and controllers;
 3. **check monitors** (`_check_monitors`): the events the cycle raises
@@ -13,9 +15,10 @@ a method of its own (what it reads and what it changes in its docstring):
    active skills changed, the tasks' priority order is made again (`_order_tasks`);
 4. **solve** (`_solve`): the strict-priority stack (or the weighted solver)
    finds q̇;
-5. **command** (`_command`): q̇ goes to the robot -- zero if the solve failed,
-   and then the highest-priority active skill raises ``error`` instead of the
-   cycle's other events -- and the cycle goes into the trace;
+5. **command** (`_command`): q̇ goes to the robot -- zero if the solve failed
+   or its q̇ would break a joint's velocity or position limit, and then the
+   highest-priority active skill raises ``error`` instead of the cycle's other
+   events -- and the cycle goes into the trace;
 6. **dispatch events** (`_dispatch_events`): the cycle's events are processed
    one after another, each run-to-completion
    (`workbench.coordination.interpreter.process_events`); an event that ends
@@ -24,12 +27,13 @@ a method of its own (what it reads and what it changes in its docstring):
    paced to real time if asked), the loop's clock with it.
 
 An exception of a skill's evaluation or of a monitor (phases 2-3) ends the run
-with ``error`` at once (`_fail`: zero velocity, every running skill stopped);
-the cycle still advances. The run ends when the root skill ends with an event,
+with ``error`` at once (`_fail`: zero velocity, every running skill stopped, no
+transition taking the event, the cycle's trace row and event recorded); the cycle
+still advances. The run ends when the root skill ends with an event,
 or at the timeout (`run`).
 
 ``timing`` adds up wall seconds per part of the cycle, as the benchmarks read
-them: ``robot`` (starting the run, read, advance), ``evaluate`` (phase 2),
+them: ``robot`` (read and its checks, advance), ``evaluate`` (phase 2),
 ``coordination`` (phases 3, 5 and 6: monitors, priority order, command,
 trace, events) and ``solve`` (phase 4).
 
@@ -46,10 +50,8 @@ robot's ``world``) when the robot has one.
 
 from __future__ import annotations
 
-import gc
 import time as _time
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -70,8 +72,10 @@ from ..kinematics import FrameTree
 from ..model import Parameter
 from ..robot import RobotDescription, RobotInterface
 from ..spec import skill_spec
-from .cause import cause_of_event, cause_of_fault
+from .cause import cause_of_event, cause_of_fault, solve_failure
+from .collector import collector_frozen
 from .result import Cause, RunResult
+from .safety import Safety, refused
 from .trace import Trace, watches_of
 
 if TYPE_CHECKING:
@@ -146,6 +150,7 @@ class ControlLoop:
         self._path = ""
         self._keyed: list[tuple[str, Any]] = []  # each task of _order, by the trace's name
         self._sampled: list[tuple[str, Any]] = []  # threshold monitors the trace samples
+        self.safety = Safety(self.spec.robot, self.dt)
 
     @classmethod
     def from_spec(cls, spec: SkillSpec, robot: RobotInterface, tree: FrameTree,
@@ -158,10 +163,14 @@ class ControlLoop:
     def start(self) -> None:
         """Read the robot, tare the sensor at the current load, start the root skill."""
         state = self.robot.read()
-        self.tree.update(state.q)
         self.time = 0.0
         self.cycle = Cycle(time=0.0, dt=self.dt, index=0, state=state, tree=self.tree,
                            robot=self.robot, tare=state.wrench.copy())
+        fault = self.safety.start(state, self.root)
+        if fault is not None:  # nothing started: nothing to stop
+            self._halt(fault, row=False)
+            return
+        self.tree.update(state.q)
         try:
             self.root.start(self.cycle)
         except Exception as err:  # noqa: BLE001 - a component's bug must not leave the robot moving
@@ -171,20 +180,24 @@ class ControlLoop:
     def step(self) -> str | None:
         """One control cycle, phase by phase (module doc); returns the event the root
         ended with, if it did."""
+        if self.cycle is None:
+            self.start()
         if self.done:
             return self.event
         clock = _time.perf_counter
         t0 = clock()
-        if self.cycle is None:
-            self.start()
-        cycle = self._read()
+        cycle, fault = self._read()
         t1 = clock()
+        if fault is not None:
+            self._halt(fault)
+            self._advance()
+            return self.event
         try:
             self._evaluate(cycle)
             t2 = clock()
             raised = self._check_monitors(cycle)
         except Exception as err:  # noqa: BLE001 - a monitor's or script's bug
-            self._fail(err)
+            self._fail(err, row=True)
             self._advance()
             return self.event
         if self._order is None:  # the active skills changed
@@ -209,15 +222,18 @@ class ControlLoop:
         return self.event if self.done else None
 
     # ------------------------------------------------------------------ phases
-    def _read(self) -> Cycle:
+    def _read(self) -> tuple[Cycle, Cause | None]:
         """Phase 1. Reads the robot (`RobotInterface.read`); changes the cycle: its
-        state, time and index (the loop's clock and cycle count)."""
+        state, time and index. Returns it and what is wrong with the reading, if anything."""
         cycle = self.cycle
         assert cycle is not None
-        cycle.state = self.robot.read()
         cycle.time = self.time
         cycle.index = self.cycles
-        return cycle
+        try:
+            cycle.state = self.robot.read()
+        except Exception as err:  # noqa: BLE001 - a driver's failure must not leave it moving
+            return cycle, self.safety.read_failed(err, self.root, self.time, self.cycles)
+        return cycle, self.safety.reading(cycle.state, self.root, self.time, self.cycles)
 
     def _evaluate(self, cycle: Cycle) -> None:
         """Phase 2. Reads the cycle's q; changes the frame tree (posed at q) and the
@@ -264,7 +280,11 @@ class ControlLoop:
         highest-priority active skill (logged in the cycle)."""
         order = self._order or []  # made in phase 3
         qdot = result.qdot
+        breach = self.safety.command(qdot, cycle.state.q) if result.ok else None
+        if breach is not None:  # not sent: a failed solve, the reason its status
+            result = refused(self._zero, breach)
         if not result.ok:
+            result.status = solve_failure(order, result.status, self.cycles, self.time)
             qdot = self._zero
             culprit = order[0][0] if order else self.root
             raised = [Raised.by(culprit, ERROR, origin=result)]  # instead of any other event
@@ -324,25 +344,36 @@ class ControlLoop:
             return SolveResult(self._zero.copy(), False, "mink.solve_ik returned NaN")
         return SolveResult(qdot, True, "optimal (weighted)")
 
-    def _fail(self, err: Exception) -> None:
-        """A skill's start, step or stop raised mid-run: command zero velocity, stop
-        everything that runs (each script still cleans up), end the run with ``error``."""
+    def _fail(self, err: Exception, row: bool = False) -> None:
+        """A skill's start, step or stop raised mid-run: `_halt` with ``error`` and the
+        culprit (`cause_of_fault`); `row`: the cycle has no trace row yet."""
+        cause = cause_of_fault(self.root, err, self.time)
+        if not isinstance(err, WorkbenchError):
+            err = WorkbenchError(f"{type(err).__name__}: {err}")
+        self._halt(cause, err, row=row)
+
+    def _halt(self, cause: Cause, err: WorkbenchError | None = None, row: bool = True) -> None:
+        """End the run now with `cause`'s event: command zero velocity, stop everything
+        that runs (each script still cleans up), record the event (and, with `row`, the
+        cycle's trace row: zero q̇, a failed solve saying why)."""
         cycle = self.cycle
         assert cycle is not None
         self.robot.command(self._zero)
-        self.cause = cause_of_fault(self.root, err, self.time)
-        if not isinstance(err, WorkbenchError):
-            err = WorkbenchError(f"{type(err).__name__}: {err}")
-        self.failure = err
-        cycle.log.append(f"{self.time:.3f}: {err}")
-        self.trace.events.append((self.time, self.root.path, ERROR))
+        self.cause = cause
+        text = cause.describe()
+        self.failure = err or WorkbenchError(text)
+        cycle.log.append(f"{self.time:.3f}: {self.failure}")
+        if row and self.record:
+            self.trace.append(self.time, self.root.active_path(), cycle.state.q, self._zero,
+                              cycle.wrench, {}, refused(self._zero, f"not solved: {text}"))
+        self.trace.events.append((self.time, self.root.path, cause.event))
         for skill in reversed(self.root.walk()):
             if skill.active:
                 try:
                     skill.stop(cycle)
                 except Exception as again:  # noqa: BLE001 - keep stopping the others
                     cycle.log.append(f"{self.time:.3f}: while stopping: {again}")
-        self.event = ERROR
+        self.event = cause.event
         self.done = True
 
     # ------------------------------------------------------------------ control
@@ -371,7 +402,7 @@ class ControlLoop:
             self.start()
         limit = self.time + timeout
         self.paused = False
-        with _collector_frozen():
+        with collector_frozen():
             while not self.done and self.time < limit - 1e-9:
                 self.step()
                 if until is not None and until(self):
@@ -403,36 +434,6 @@ class ControlLoop:
         return RunResult(self.event, self.time, self.cycles, self.wall, self.trace, frames,
                          bodies, max_wrench, message, status,
                          self.cause if status == "ended" else None)
-
-
-# Young objects the collector lets pile up during a run before it looks (Python's
-# default is 700): a cycle makes hundreds (the trace's rows, the solve), so at 700 it
-# ran every cycle or two and its full passes over the growing trace followed; at
-# this many the run is ~7 % faster (bench_viz, both ways), and what a viewer or a
-# panel allocates beside it no longer sets off extra passes.
-_YOUNG_OBJECTS = 20_000
-
-
-@contextmanager
-def _collector_frozen() -> Iterator[None]:
-    """The objects made before the run (the library, the models) out of the garbage
-    collector's sight while it runs: its full collections then scan only what the run
-    made (a full pass over a loaded library stops a cycle for ~40 ms); and the young
-    generation allowed `_YOUNG_OBJECTS` (unless set higher). The freeze is left as it
-    is when something else froze objects already (``gc.freeze`` is process-wide)."""
-    threshold = gc.get_threshold()
-    gc.set_threshold(max(threshold[0], _YOUNG_OBJECTS), *threshold[1:])
-    try:
-        if gc.get_freeze_count():
-            yield
-            return
-        gc.freeze()
-        try:
-            yield
-        finally:
-            gc.unfreeze()
-    finally:
-        gc.set_threshold(*threshold)
 
 
 def _task_key(skill: Skill, task: Any) -> str:

@@ -40,7 +40,9 @@ class RobotDescription:
     Joint vectors (``home`` and the limits) have one value per entry of
     ``joints``, in that order. ``acceleration_limit`` is None when the
     descriptor leaves it undefined (no bound), the ``sensor_*`` names None when
-    it has no force/torque sensor.
+    it has no force/torque sensor. ``max_contact_force`` (N) is the global safety
+    limit on the tared force at the sensor (None: none), ``max_contact_force_where``
+    the file:line that set it.
     """
 
     name: str
@@ -62,6 +64,8 @@ class RobotDescription:
     gripper_closed: float
     tool_body: str              # from the MJCF's <text name="tool_body">
     where: str | None           # file:line of the robot parameter
+    max_contact_force: float | None = None
+    max_contact_force_where: str | None = None
 
     @classmethod
     def from_parameter(cls, robot: Parameter) -> RobotDescription:
@@ -109,6 +113,8 @@ class RobotDescription:
             gripper_closed=float(_required(robot, "gripper.closed")),
             tool_body=_tool_body(model_path, name, _where(robot, "model")),
             where=robot.where,
+            max_contact_force=_positive(robot, "max_contact_force"),
+            max_contact_force_where=_where(robot, "max_contact_force"),
         )
 
 
@@ -164,6 +170,17 @@ def _required(robot: Parameter, dotted: str) -> Any:
     if value is None:
         raise WorkbenchError(f"robot descriptor: '{dotted}' is undefined", _where(robot, dotted))
     return value
+
+
+def _positive(robot: Parameter, dotted: str) -> float | None:
+    """An optional limit: None, or a number above zero."""
+    value = _value(robot, dotted)
+    if value is None:
+        return None
+    if not float(value) > 0.0:  # NaN too
+        raise WorkbenchError(f"robot descriptor: '{dotted}' must be above 0, not {value}",
+                             _where(robot, dotted))
+    return float(value)
 
 
 def _model_path(robot: Parameter, name: str) -> str:

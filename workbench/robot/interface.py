@@ -5,6 +5,9 @@ joint positions and velocities, the wrist wrench, digital IO and the gripper.
 reads a plant's internals. Ground truth for reports (poses of taught frames
 and workpieces, peak wrenches) is offered by the simulated robot separately
 (`workbench.sim.world.World.truth_frames` and friends), never through here.
+
+`workbench.robot.faulty.FaultyRobot` wraps any of these to inject faults into its
+readings (NaN, a joint jump, a force spike), as a flaky driver would.
 """
 
 from __future__ import annotations
