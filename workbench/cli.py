@@ -28,7 +28,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from . import SKILLS, load
+from . import load
 from .dsl.values import is_basic
 from .errors import WorkbenchError
 from .model import Library, Parameter
@@ -76,16 +76,6 @@ def _skill(lib: Library, file: str, skill: str | None, runnable: bool = False) -
         raise WorkbenchError(f"--skill {name}: '{name}' is a {view.prototype}, not a skill",
                              view.where)
     return view
-
-
-def _given_ids(lib: Library, paths: list[str]) -> list[str]:
-    """Top-level ids defined in the given files or folders (outside skills/)."""
-    skills = SKILLS.resolve()
-    files = [f for f in lib.files if f.resolve() != skills and skills not in f.resolve().parents]
-    wanted = {str(f) for f in files}
-    targets = [Path(p).resolve() for p in paths]
-    chosen = [f for f in wanted if any(Path(f) == t or t in Path(f).parents for t in targets)]
-    return [i for f in chosen for i in lib.ids(f)]
 
 
 def _tree(view: Parameter) -> dict[str, Any]:
@@ -215,7 +205,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     _one_file(args.file)
     lib = _library([args.file], args.robot, args.library)
     view = _skill(lib, args.file, args.skill, runnable=True)
-    html = _html_target(args.html)
+    html = _html_target(args.html, "--html")
+    _html_target(args.save, "--save")  # a bad target is said before the run, not after it
     from .session import Session
 
     viewer = None
@@ -247,15 +238,16 @@ def cmd_run(args: argparse.Namespace) -> int:
             viewer.close()
 
 
-def _html_target(path: str | None) -> Path | None:
-    """The --html file, checked before the run (a write error afterwards still exits 2)."""
+def _html_target(path: str | None, flag: str) -> Path | None:
+    """The --html (or --save) file, checked before the run (a write error afterwards
+    still exits 2)."""
     if path is None:
         return None
     out = Path(path)
     if out.is_dir():
-        raise WorkbenchError(f"--html {path}: is a folder; name the file to write")
+        raise WorkbenchError(f"{flag} {path}: is a folder; name the file to write")
     if not out.parent.is_dir():
-        raise WorkbenchError(f"--html {path}: folder {out.parent} does not exist")
+        raise WorkbenchError(f"{flag} {path}: folder {out.parent} does not exist")
     return out
 
 

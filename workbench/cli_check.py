@@ -17,7 +17,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .cli import _library
+from . import load
 from .errors import Problems, WorkbenchError
 from .model import Library
 
@@ -39,7 +39,8 @@ def cmd_check(args: argparse.Namespace) -> int:
         if args.scene not in list_scenes():
             raise WorkbenchError(f"--scene: unknown scene '{args.scene}' (known: "
                                  f"{', '.join(list_scenes())})")
-    lib = _library(args.paths, args.robot, args.library)
+    # as every command loads (cli._library); cli is not imported here (it imports this)
+    lib = load(*args.paths, library=args.library == "all", robot=args.robot)
     problems = Problems()
     for err in lib.check(strict=True) + static_problems(lib, lib.ids()):
         problems.add(err)
