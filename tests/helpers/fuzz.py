@@ -110,14 +110,17 @@ def _elements(root: etree._Element) -> list[etree._Element]:
     return [el for el in root.iter() if isinstance(el.tag, str)]
 
 
+# What a mutation does; a long chain (the slowest case: up to 15,000 reads) a quarter as often.
+OPS = ["delete", "duplicate", "move", "attr", "drop_attr", "text", "tag", "nest", "tail",
+       "children_shuffle", "huge_list", "index"] * 4 + ["long_chain"]
+
+
 @st.composite
 def tree_mutation(draw: st.DrawFn, root: etree._Element) -> str:
     """Mutate the parsed file `root` in place; a short description of what was done."""
     els = _elements(root)
     el = draw(st.sampled_from(els))
-    op = draw(st.sampled_from(["delete", "duplicate", "move", "attr", "drop_attr", "text",
-                               "tag", "nest", "tail", "children_shuffle", "huge_list",
-                               "long_chain"]))
+    op = draw(st.sampled_from(OPS))
     parent = el.getparent()
     if op in ("delete", "duplicate", "move", "tail") and parent is None:
         op = "attr"
@@ -166,6 +169,10 @@ def tree_mutation(draw: st.DrawFn, root: etree._Element) -> str:
     elif op == "huge_list":
         n = draw(st.sampled_from([1_000, 50_000]))
         el.text = ", ".join([draw(st.sampled_from(["1e308", "1", "x", "true"]))] * n)
+    elif op == "index":  # a list item edited by position (the workbench's extension)
+        el = draw(st.sampled_from([e for e in els if e.tag == "member"] or els))
+        el.attrib.pop("id", None)
+        el.set("index", draw(st.sampled_from(ATTR_VALUES) | st.integers(-3, 5).map(str)))
     elif op == "long_chain":  # many definitions, each standing on the one before
         n = draw(st.sampled_from([3, 40, 150]))  # beyond each bound (100 prototypes, …)
         how = draw(st.sampled_from(["clones", "references", "holders"]))
