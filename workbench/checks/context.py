@@ -7,7 +7,6 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from .. import SKILLS
 from ..dsl.node import Node
@@ -15,9 +14,6 @@ from ..errors import WorkbenchError
 from ..model import Library, Parameter, walk
 from ..model.validate import missing_required
 from .events import Events
-
-if TYPE_CHECKING:
-    from ..kinematics.frames import FrameTree
 
 _TEMPLATE_DIRS = (SKILLS.resolve() / "core", SKILLS.resolve() / "library")
 
@@ -37,12 +33,11 @@ class Warning_:
 
 @dataclass
 class Context:
-    """The library checked, the top-level ids whose warnings are shown, the scene's frames."""
+    """The library checked, the top-level ids whose warnings are shown, the ``--scene``."""
 
     lib: Library
     ids: list[str]
     scene: str | None = None
-    tree: FrameTree | None = None
     events: dict[str, Events] = field(default_factory=dict)
     """`events.ending_events`' cache, shared by the checks."""
     _missing: dict[str, list[WorkbenchError]] = field(default_factory=dict)
