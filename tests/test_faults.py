@@ -22,6 +22,8 @@ from workbench.execution.result import RunResult
 from workbench.robot.faulty import FaultyRobot
 from workbench.session import Session
 
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")  # no numpy noise either
+
 PERIOD = 0.004  # 250 Hz
 AT = 60         # the cycle a fault appears in: mid-motion (up_5cm takes ~190 cycles)
 
@@ -215,6 +217,18 @@ def test_a_force_over_the_robots_limit_ends_with_force_limit_exceeded(
     assert re.fullmatch(r".*robots/panda/robot\.xml:\d+", result.cause.where or "")
     assert result.cause.where != session.robot_param.where  # the member's own line
     assert_stopped_safely(session, result, AT, event="force_limit_exceeded")
+
+
+def test_a_force_growing_slowly_past_the_limit_is_caught_in_the_cycle_it_passes_it(
+        session: Session) -> None:
+    robot: Any = session.robot
+    for k in range(40):  # 5 N more each cycle from cycle 40 on, held: a steady push
+        robot.spike([0.0, 0.0, -5.0], at_cycle=40 + k, cycles=None)
+    result = session.run("up_5cm", timeout=5)
+    assert result.event == "force_limit_exceeded", result.message
+    forces = [float(np.linalg.norm(w[:3])) for w in result.trace.wrench[-2:]]
+    assert forces[0] <= 150.0 < forces[1]
+    assert 65 <= result.cycles - 1 <= 75  # ~30 steps of 5 N
 
 
 def test_a_force_under_the_limit_and_a_sensor_bias_over_it_leave_the_run_alone(

@@ -14,9 +14,12 @@ Before each command (`Safety.command`): a solved q̇ over a joint's velocity
 limit, or taking a joint past a position limit (heading out), is not sent --
 the loop fails the solve with the reason instead (zero velocity, ``error``).
 
-Each check is a quick test first (a few ufuncs over arrays made once, one
-reduction each: a few µs a cycle); only when one fails does the slow path work
-out what failed, as a `Cause` (kind ``robot`` or ``safety``, at the robot
+Each check is a quick test first, over arrays made once: a reading is one
+concatenation compared with the last, scaled, and one sum of squares (`Safety`'s
+``__init__`` says how; NaN and inf propagate into it), a command one dot
+product (seven numpy calls a cycle in all, about 2 µs). Only when a quick test
+fails is each part checked, and only on a fault does the slow path work out
+what failed, as a `Cause` (kind ``robot`` or ``safety``, at the robot
 descriptor's file:line) or a reason, naming the reading, the joint, the value
 and the cycle.
 """
@@ -47,8 +50,8 @@ POSITION_TOLERANCE = 1e-3
 
 _WRENCH = ("fx", "fy", "fz", "tx", "ty", "tz")
 _READINGS = (("q", "joint position"), ("qd", "joint velocity"), ("wrench", "wrench"))
-_sum = np.add.reduce  # the ufunc's reduce: no wrapper (a.sum() costs 2x)
-_largest = np.maximum.reduce
+_largest = np.maximum.reduce  # the ufunc's reduce: no wrapper (a.max() costs 2x)
+_NIL = 1e-300  # the scale of what is only checked to be finite: inf stays inf (0 x inf warns)
 
 
 def refused(zero: np.ndarray, status: str) -> SolveResult:
@@ -67,51 +70,73 @@ class Safety:
 
     def __init__(self, robot: RobotDescription, dt: float) -> None:
         self.robot, self.dt = robot, dt
-        n = len(robot.joints)
-        self._readings = np.zeros(n + 6)  # q̇ and the wrench side by side: one sum
-        self._qd, self._wrench = self._readings[:n], self._readings[n:]
-        self._last_q = np.zeros(n)
-        self._moved = np.zeros(n)
+        n = self._n = len(robot.joints)
         velocity = np.asarray(robot.velocity_limit, dtype=float)
+        lower = np.asarray(robot.position_lower, dtype=float)
+        upper = np.asarray(robot.position_upper, dtype=float)
         self._jump = velocity * dt * JUMP_MARGIN
-        force = robot.max_contact_force
-        self._force2 = math.inf if force is None else force * force
-        self._tare = (0.0, 0.0, 0.0)
         self._speed = velocity * (1.0 + VELOCITY_TOLERANCE)
-        self._lower = np.asarray(robot.position_lower, dtype=float) - POSITION_TOLERANCE
-        self._upper = np.asarray(robot.position_upper, dtype=float) + POSITION_TOLERANCE
-        self._reach = np.zeros(n)  # q + q̇ dt
+        self._inverse_speed = 1.0 / self._speed
+        self._slowest2 = float(np.min(self._speed)) ** 2
+        # A reading goes into one array, [q, q̇, wrench, q], and is compared with the
+        # last good one, whose wrench and second q were overwritten by the tare and the
+        # joints' mid-range: scaled, its entries are each joint's move over its jump
+        # limit, ~0 for q̇ and the torque (NaN or inf for NaN or inf), the tared force over the
+        # limit, and each joint's offset from mid-range over the part of its half range
+        # a cycle at full speed cannot leave ("far": no command within the velocity
+        # limits can take it past a position limit).
+        force = robot.max_contact_force
+        half = (upper - lower) / 2.0
+        room = np.maximum(half - self._speed * dt, 1e-12)  # a narrow joint: never far
+        self._scale = np.concatenate((1.0 / self._jump, np.full(n, _NIL),
+                                      np.full(3, _NIL if force is None else 1.0 / force),
+                                      np.full(3, _NIL), 1.0 / room))
+        self._fixed = np.concatenate((np.zeros(6), (upper + lower) / 2.0))  # tare set at start
+        self._buffers = (np.zeros(3 * n + 6), np.zeros(3 * n + 6))
+        self._now = 0  # which buffer the next reading goes into
+        self._scaled = np.zeros(3 * n + 6)
+        self._checked = self._scaled[:2 * n + 6]  # moves, q̇, wrench: one sum of squares
+        self._moves = self._scaled[:n]
+        self._force = self._scaled[2 * n:2 * n + 3]
+        self._offsets = self._scaled[2 * n + 6:]
+        self._far = False
+        self._lower = lower - POSITION_TOLERANCE
+        self._upper = upper + POSITION_TOLERANCE
+        self._command = np.zeros(n)
         self._past = np.zeros((2, n))  # rows: how far past the upper, the lower limit
 
     def start(self, state: RobotState, root: Skill) -> Cause | None:
         """The run's first reading: where the joints are, the force tared away; what
         is wrong with it (`reading`), if anything."""
-        self._last_q[:] = state.q
-        self._tare = tuple(float(x) for x in state.wrench[:3])  # type: ignore[assignment]
-        return self.reading(state, root, 0.0, 0)
+        self._fixed[:3] = state.wrench[:3]
+        last = self._buffers[1 - self._now]
+        np.concatenate((state.q, state.qd, state.wrench, state.q), out=last)
+        last[2 * self._n:] = self._fixed
+        with np.errstate(invalid="ignore"):  # inf - inf: compared with itself, once
+            return self.reading(state, root, 0.0, 0)
 
     def reading(self, state: RobotState, root: Skill, time: float,
                 index: int) -> Cause | None:
-        """None, or what is wrong with `state` (module doc). The joints' moves against
-        their limit (NaN fails it too), q̇ and the wrench finite as one sum, the tared
-        force's square against the limit's."""
-        moved = self._moved
-        np.subtract(state.q, self._last_q, out=moved)
-        np.abs(moved, out=moved)
-        np.subtract(moved, self._jump, out=moved)
-        ok = _largest(moved) <= 0.0  # False for NaN
-        self._qd[:] = state.qd
-        w = self._wrench
-        w[:] = state.wrench
-        if not (ok and math.isfinite(_sum(self._readings))):
-            fault = self._reading_fault(state, root, time, index)
-            if fault is not None:
-                return fault
-        self._last_q[:] = state.q
-        tx, ty, tz = self._tare
-        fx, fy, fz = w[0] - tx, w[1] - ty, w[2] - tz
-        if fx * fx + fy * fy + fz * fz > self._force2:
-            return self._force_fault(np.array([fx, fy, fz]), root, time, index)
+        """None, or what is wrong with `state` (module doc): one sum of squares of the
+        scaled array (__init__) at most 1 passes it; above, each part is checked."""
+        now = self._buffers[self._now]
+        np.concatenate((state.q, state.qd, state.wrench, state.q), out=now)
+        scaled = self._scaled
+        np.subtract(now, self._buffers[1 - self._now], out=scaled)
+        np.multiply(scaled, self._scale, out=scaled)
+        checked = self._checked
+        if not checked @ checked <= 1.0:  # NaN too; else moving fast, or a large force
+            if not (math.isfinite(checked @ checked) and _largest(np.abs(self._moves)) <= 1.0):
+                fault = self._reading_fault(state, root, time, index)
+                if fault is not None:
+                    return fault
+            force = self._force
+            if force @ force > 1.0:
+                return self._force_fault(state.wrench[:3] - self._fixed[:3], root, time, index)
+        offsets = self._offsets
+        self._far = offsets @ offsets <= 1.0  # each at most 1 (a sum: the joints' mid-range)
+        now[2 * self._n:] = self._fixed  # the next reading's reference
+        self._now = 1 - self._now
         return None
 
     def read_failed(self, err: Exception, root: Skill, time: float, index: int) -> Cause:
@@ -120,11 +145,16 @@ class Safety:
                                  f"{type(err).__name__}: {err} {when(index, time)}")
 
     def command(self, qdot: np.ndarray, q: np.ndarray) -> str | None:
-        """None, or why `qdot` may not be sent from `q` (module doc)."""
-        reach = self._reach
-        np.abs(qdot, out=reach)
-        np.subtract(reach, self._speed, out=reach)
-        if _largest(reach) <= 0.0:
+        """None, or why `qdot` may not be sent from `q` (module doc): a norm under the
+        lowest velocity limit passes it, far from the position limits (`reading`); else
+        each joint is checked."""
+        if qdot @ qdot <= self._slowest2 and self._far:  # False for NaN
+            return None
+        scaled = self._command
+        np.multiply(qdot, self._inverse_speed, out=scaled)
+        np.abs(scaled, out=scaled)
+        if _largest(scaled) <= 1.0:  # False for NaN
+            reach = self._command
             np.multiply(qdot, self.dt, out=reach)
             np.add(reach, q, out=reach)
             past = self._past
@@ -148,7 +178,7 @@ class Safety:
                 listed = ", ".join(f"{names[i]} = {values[i]}" for i in bad)
                 return self._robot_cause(root, name, time, f"the robot's {label} reading is "
                                          f"not finite: {listed} {when(index, time)}")
-        previous, jump = self._last_q, self._jump
+        previous, jump = self._buffers[1 - self._now][:self._n], self._jump
         moved = np.abs(np.asarray(state.q, dtype=float) - previous)
         far = np.flatnonzero(moved > jump)
         if not far.size:
