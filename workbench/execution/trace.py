@@ -35,7 +35,7 @@ from ..caller import caller_place
 from ..errors import WorkbenchError
 
 WINDOW = 10_000
-"""The cycles a trace keeps by default (module doc): about 2 kB each with the solve."""
+"""The cycles a trace keeps by default (module doc): about 3 kB each with the solve."""
 
 
 @dataclass(frozen=True)
