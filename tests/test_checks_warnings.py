@@ -46,6 +46,7 @@ TRIPS = [
     ("w007_no_gain.xml", [], "W007", [11]),            # gain 0 (orientation's 5 stays)
     ("w008_unread.xml", [], "W008", [8, 10]),          # speed nobody reads; spare_height
     ("w009_csv_length.xml", [], "W009", [7, 22]),      # three values for two axes
+    ("w010_uncovered.xml", [], "W010", [13]),          # orientation without a controller
 ]
 
 
@@ -152,7 +153,7 @@ def test_explain_of_an_unknown_code_exits_2_listing_the_known_ones(
     status, _, err = check(capsys, "--explain", "W999")
     assert status == 2
     assert err.strip() == ("error: --explain: unknown warning code 'W999' (known: "
-                           + ", ".join(f"W00{i}" for i in range(1, 10)) + ")")
+                           + ", ".join(f"W{i:03d}" for i in range(1, 11)) + ")")
 
 
 def test_the_output_names_the_allowed_implementation_packages(
@@ -173,3 +174,26 @@ def test_an_unknown_scene_is_an_error(capsys: pytest.CaptureFixture[str]) -> Non
 def test_every_code_has_its_trip_file() -> None:
     assert sorted(p.name[:4] for p in CHECKS.glob("*.xml")) == [c.lower() for c in CODES]
     assert [t[2] for t in TRIPS] == list(CODES)
+
+
+def test_a_coordinate_without_a_controller_is_warned_where_the_run_refuses_it(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    import workbench as wb
+
+    path = CHECKS / "w010_uncovered.xml"
+    _, _, err = check(capsys, str(path))
+    lib = wb.load(path, library=True, robot="panda")
+    with pytest.raises(wb.WorkbenchError) as refused:
+        wb.Session(lib).run("all_six", timeout=1)
+    place = str(refused.value).split(": error:")[0]
+    assert f"{place}: warning: W010: task 'tracking_task': coordinates roll, pitch, yaw " \
+        "have no controller" in err
+
+
+def test_the_papers_listing_6_as_printed_is_warned_about_its_elided_controller(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    status, _, err = check(capsys, str(DATA / "listings.xml"), "--library", "core")
+    assert status == 0
+    assert "listings.xml:67: warning: W010: task 'tracking_task': coordinates roll, pitch, " \
+        "yaw have no controller (no controller_assignment lists them): hold_pose, " \
+        "my_approach cannot run as it is" in err

@@ -20,7 +20,8 @@ in ``workbench check --explain CODE`` (`codes`):
 - W006 a frame the ``--scene`` does not have (`frames`);
 - W007 a controller without gains (`gains`);
 - W008 a parameter defined and never referenced (`unread`);
-- W009 a csv whose length does not match its coordinates (`lengths`).
+- W009 a csv whose length does not match its coordinates (`lengths`);
+- W010 a task coordinate no controller covers (`coverage`).
 
 The checks read parameters only (no spec is built, nothing runs): the whole
 shipped library checks in a fraction of a second.
@@ -33,7 +34,7 @@ from collections.abc import Callable, Iterable, Iterator
 from ..errors import Problems, WorkbenchError
 from ..instantiate import implementation_class
 from ..model import Library, Parameter, children_of, conventions, walk
-from . import ending, frames, gains, lengths, priorities, transitions, unread
+from . import coverage, ending, frames, gains, lengths, priorities, transitions, unread
 from .codes import CODES, explain
 from .context import Context, Warning_
 
@@ -69,7 +70,7 @@ def _check_skill(skill: Parameter) -> None:
 
 
 def warnings(lib: Library, ids: list[str], scene: str | None = None) -> list[Warning_]:
-    """Every warning (W001-W009) about the top-level parameters `ids`, in code order;
+    """Every warning (W001-W010) about the top-level parameters `ids`, in code order;
     the frames (W006) only when a `scene` is given. A warning at one place is given once
     (a template and its clone, both checked, share the template's lines)."""
     ctx = Context(lib, ids, scene)
@@ -95,4 +96,4 @@ def _required(ctx: Context) -> Iterator[Warning_]:
 
 _CHECKS: tuple[Callable[[Context], Iterable[Warning_]], ...] = (
     _required, ending.check, transitions.unhandled, transitions.never_fire, priorities.check,
-    frames.check, gains.check, unread.check, lengths.check)
+    frames.check, gains.check, unread.check, lengths.check, coverage.check)

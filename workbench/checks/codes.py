@@ -120,6 +120,16 @@ CODES: dict[str, Code] = {c.code: c for c in (
          "The run is refused when the skill starts, at this line.",
          "Give one value for all the coordinates, or one per coordinate, in the order of "
          "the task's coordinates (its axes)."),
+    Code("W010", "a task coordinate that no controller covers",
+         "A task of a skill that is no template selects coordinates (its coordinates, or "
+         "all the feature coordinates of its skill) that none of its "
+         "controller_assignments lists. The paper's Listing 6, as printed, is one: its "
+         "orientation controller is elided. Bound tasks have no controllers and are not "
+         "concerned.",
+         "The run is refused when the skill starts: nothing would drive those coordinates.",
+         "Add a controller_assignment listing them (<member id=\"coordinates\">roll, "
+         "pitch, yaw</member> with a position_controller), or narrow the task's "
+         "coordinates (its axes) to those that have one."),
 )}
 
 
