@@ -315,12 +315,15 @@ class FrameTree:
         return self._world(frame)
 
     @staticmethod
-    def _world(frame: Frame) -> tuple[np.ndarray, np.ndarray]:
+    def world_of(frame: Frame) -> tuple[np.ndarray, np.ndarray]:
+        """`world` of a handle (`frame`), without the name lookup: the per-cycle form."""
         anchor = frame.anchor
         if anchor is None:
             return frame.rotation, frame.translation
         return _compose(anchor.rotation, anchor.translation, frame.rotation,
                         frame.translation)
+
+    _world = world_of
 
     def jacobian(self, name: str) -> np.ndarray:
         """World-aligned frame Jacobian ``[v; omega]`` (6 x n_joints) of a frame."""

@@ -294,14 +294,14 @@ class KinematicLoop:
         if frames is None:  # not attached: by name
             chain = self._require_wrench_chain()
             frames = (tree.frame(chain.base), tree.frame(chain.tip))
-        rotation, _ = tree._world(frames[0])
-        _, origin = tree._world(frames[1])
+        rotation, _ = tree.world_of(frames[0])
+        _, origin = tree.world_of(frames[1])
         sensor = self._sensor
         if sensor is None or sensor.name != sensor_frame:
             sensor = tree.frame(sensor_frame)
             if sensor.kind != "temporary":  # a model frame's handle stays valid: kept
                 self._sensor = sensor
-        sensor_rotation, sensor_origin = tree._world(sensor)
+        sensor_rotation, sensor_origin = tree.world_of(sensor)
         # pin.SE3's actInv then act in plain numpy, on rows: [Rs f; Rs tau; ps - pf] Rf
         # gives force, torque about the sensor and the sensor's offset, in target axes
         # (the torque about the tool adds offset x force)
