@@ -369,6 +369,16 @@ def test_a_commanded_velocity_taking_a_joint_past_its_position_limit_is_refused(
     assert session.run("lit_up", timeout=5).event == "succeeded"
 
 
+def test_a_read_that_raises_stops_the_robot_that_cycle_and_says_so(session: Session) -> None:
+    robot: Any = session.robot
+    robot.break_read(AT, ConnectionError("the driver lost its link"))
+    result = run_into_fault(session)
+    assert result.cause is not None and result.cause.kind == "robot"
+    assert ("the robot's read() raised ConnectionError: the driver lost its link in cycle 60 "
+            "(0.240 s); zero velocity commanded") in (result.message or "")
+    assert_stopped_safely(session, result, AT)
+
+
 def test_a_nan_reading_before_the_first_cycle_starts_nothing(session: Session) -> None:
     robot: Any = session.robot
     robot.inject("q", np.nan, index=0, at_cycle=0)

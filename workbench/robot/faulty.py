@@ -78,6 +78,8 @@ class FaultyRobot(RobotInterface):
         self.joints = list(robot.joints)
         self.rate, self.period = robot.rate, robot.period
         self.faults: list[Fault] = []
+        self.broken: tuple[int, Exception] | None = None
+        """``(cycle, error)``: `read` raises `error` in that cycle (`break_read`)."""
         self.commands: list[tuple[int, np.ndarray]] = []
         self.cycle = 0
         """Cycles since the last reset (`wait_cycle` calls)."""
@@ -118,12 +120,19 @@ class FaultyRobot(RobotInterface):
         """A force (N, sensor frame) added to the wrench reading (`inject`'s timing)."""
         return self.inject("wrench", [*force, 0.0, 0.0, 0.0], add=True, **when)
 
+    def break_read(self, at_cycle: int, error: Exception) -> None:
+        """`read` raises `error` in cycle `at_cycle` (once: a driver losing its link)."""
+        self.broken = (at_cycle, error)
+
     def commanded(self, cycle: int) -> list[np.ndarray]:
         """What `command` received in `cycle` (in order; several when a run ends)."""
         return [qdot for c, qdot in self.commands if c == cycle]
 
     # ------------------------------------------------------------- RobotInterface
     def read(self) -> RobotState:
+        if self.broken is not None and self.broken[0] == self.cycle:
+            error, self.broken = self.broken[1], None
+            raise error
         state = self.robot.read()
         for fault in self.faults:
             if fault.active(self.cycle, state.time):
