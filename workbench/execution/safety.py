@@ -17,7 +17,7 @@ the loop fails the solve with the reason instead (zero velocity, ``error``).
 Each check is a quick test first, over arrays made once: a reading is one
 concatenation compared with the last, scaled, and one sum of squares (`Safety`'s
 ``__init__`` says how; NaN and inf propagate into it), a command one dot
-product (seven numpy calls a cycle in all, about 2 µs). Only when a quick test
+product: six numpy calls a cycle in all, ~3 µs (2 % of a cycle). Only when a quick test
 fails is each part checked, and only on a fault does the slow path work out
 what failed, as a `Cause` (kind ``robot`` or ``safety``, at the robot
 descriptor's file:line) or a reason, naming the reading, the joint, the value
@@ -51,6 +51,7 @@ POSITION_TOLERANCE = 1e-3
 _WRENCH = ("fx", "fy", "fz", "tx", "ty", "tz")
 _READINGS = (("q", "joint position"), ("qd", "joint velocity"), ("wrench", "wrench"))
 _largest = np.maximum.reduce  # the ufunc's reduce: no wrapper (a.max() costs 2x)
+# (and a.dot(a) for a sum of squares: half the cost of a @ a on a few numbers)
 _NIL = 1e-300  # the scale of what is only checked to be finite: inf stays inf (0 x inf warns)
 
 
@@ -92,8 +93,8 @@ class Safety:
                                       np.full(3, _NIL if force is None else 1.0 / force),
                                       np.full(3, _NIL), 1.0 / room))
         self._fixed = np.concatenate((np.zeros(6), (upper + lower) / 2.0))  # tare set at start
-        self._buffers = (np.zeros(3 * n + 6), np.zeros(3 * n + 6))
-        self._now = 0  # which buffer the next reading goes into
+        self._buffers = (np.zeros(3 * n + 6), np.zeros(3 * n + 6))  # this reading's, the last
+        self._tail = 2 * n  # where the tare and the mid-range go in the last one
         self._scaled = np.zeros(3 * n + 6)
         self._checked = self._scaled[:2 * n + 6]  # moves, q̇, wrench: one sum of squares
         self._moves = self._scaled[:n]
@@ -109,34 +110,47 @@ class Safety:
         """The run's first reading: where the joints are, the force tared away; what
         is wrong with it (`reading`), if anything."""
         self._fixed[:3] = state.wrench[:3]
-        last = self._buffers[1 - self._now]
+        last = self._buffers[1]
         np.concatenate((state.q, state.qd, state.wrench, state.q), out=last)
-        last[2 * self._n:] = self._fixed
+        last[self._tail:] = self._fixed
         with np.errstate(invalid="ignore"):  # inf - inf: compared with itself, once
             return self.reading(state, root, 0.0, 0)
 
     def reading(self, state: RobotState, root: Skill, time: float,
                 index: int) -> Cause | None:
         """None, or what is wrong with `state` (module doc): one sum of squares of the
-        scaled array (__init__) at most 1 passes it; above, each part is checked."""
-        now = self._buffers[self._now]
+        scaled array (__init__) at most 1 passes it, the joints far from their limits;
+        above, each part is checked (`_parts`)."""
+        now, last = buffers = self._buffers
         np.concatenate((state.q, state.qd, state.wrench, state.q), out=now)
         scaled = self._scaled
-        np.subtract(now, self._buffers[1 - self._now], out=scaled)
+        np.subtract(now, last, out=scaled)
         np.multiply(scaled, self._scale, out=scaled)
+        if scaled.dot(scaled) <= 1.0:  # False for NaN
+            self._far = True
+        else:  # a fault; or moving fast, a large force, a joint off mid-range
+            fault = self._parts(state, root, time, index)
+            if fault is not None:
+                return fault
+        now[self._tail:] = self._fixed  # the next reading's reference
+        self._buffers = buffers[::-1]
+        return None
+
+    def _parts(self, state: RobotState, root: Skill, time: float,
+               index: int) -> Cause | None:
+        """`reading` past its quick test: the moves, q̇ and wrench (one sum of squares
+        again, then each move), the force, the joints' offsets from mid-range."""
         checked = self._checked
-        if not checked @ checked <= 1.0:  # NaN too; else moving fast, or a large force
-            if not (math.isfinite(checked @ checked) and _largest(np.abs(self._moves)) <= 1.0):
+        if not checked.dot(checked) <= 1.0:
+            if not (math.isfinite(checked.dot(checked)) and _largest(np.abs(self._moves)) <= 1.0):
                 fault = self._reading_fault(state, root, time, index)
                 if fault is not None:
                     return fault
             force = self._force
-            if force @ force > 1.0:
+            if force.dot(force) > 1.0:
                 return self._force_fault(state.wrench[:3] - self._fixed[:3], root, time, index)
         offsets = self._offsets
-        self._far = offsets @ offsets <= 1.0  # each at most 1 (a sum: the joints' mid-range)
-        now[2 * self._n:] = self._fixed  # the next reading's reference
-        self._now = 1 - self._now
+        self._far = offsets.dot(offsets) <= 1.0  # each at most 1 (a sum)
         return None
 
     def read_failed(self, err: Exception, root: Skill, time: float, index: int) -> Cause:
@@ -148,7 +162,7 @@ class Safety:
         """None, or why `qdot` may not be sent from `q` (module doc): a norm under the
         lowest velocity limit passes it, far from the position limits (`reading`); else
         each joint is checked."""
-        if qdot @ qdot <= self._slowest2 and self._far:  # False for NaN
+        if qdot.dot(qdot) <= self._slowest2 and self._far:  # False for NaN
             return None
         scaled = self._command
         np.multiply(qdot, self._inverse_speed, out=scaled)
@@ -178,7 +192,7 @@ class Safety:
                 listed = ", ".join(f"{names[i]} = {values[i]}" for i in bad)
                 return self._robot_cause(root, name, time, f"the robot's {label} reading is "
                                          f"not finite: {listed} {when(index, time)}")
-        previous, jump = self._buffers[1 - self._now][:self._n], self._jump
+        previous, jump = self._buffers[1][:self._n], self._jump
         moved = np.abs(np.asarray(state.q, dtype=float) - previous)
         far = np.flatnonzero(moved > jump)
         if not far.size:
