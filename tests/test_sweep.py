@@ -30,6 +30,8 @@ KW: dict[str, Any] = dict(scene="peg_in_hole", parameters={"search_radius": [0.0
                           perturb={"hole_block": (0.001, 0.001, 0.0)}, runs=2, seed=4,
                           progress=False)
 PEG = "skills/applications/peg_in_hole.xml"
+# the scheduler's HTTP server (no dashboard) moves to a free port when 8787 is taken
+pytestmark = pytest.mark.filterwarnings("ignore:Port 8787 is already in use")
 
 
 @pytest.fixture(scope="module")
