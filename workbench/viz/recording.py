@@ -5,7 +5,9 @@ simulated second.
 or not: after a cycle it checks the loop's clock (the one test made every
 cycle) and, once per frame period, keeps the plant's ``qpos`` (ground truth,
 for drawing only) and the overlay (`workbench.viz.overlay`: frames, loops,
-targets, tared wrench, active path). A `Recording` holds those frames and
+targets, tared wrench, active path). When the run's trace keeps a window
+(`workbench.execution.trace`), the recording keeps the frames of that window
+only. A `Recording` holds those frames and
 the plant's MjModel that draws them again; `Recording.replay` and
 `Recording.save_html` play it back (`workbench.viz.replay`). This module
 does not import meshcat.
@@ -13,6 +15,7 @@ does not import meshcat.
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -109,5 +112,11 @@ class Recorder:
         rec.times.append(loop.time)
         rec.qpos.append(self.data.qpos.copy())
         rec.overlays.append(overlay)
+        trace = getattr(loop, "trace", None)
+        if trace is not None and trace.dropped and rec.times[0] < trace.time[0]:
+            # a long run keeps the frames of its trace's window only (memory stays flat);
+            # the trace drops a tenth of its window at once, so this runs as seldom
+            start = bisect.bisect_left(rec.times, trace.time[0])
+            del rec.times[:start], rec.qpos[:start], rec.overlays[:start]
         # on a fixed grid of frame times: 30 a simulated second on average, whatever dt
         self._next = (np.floor(loop.time / self.period + 1e-9) + 1.0) * self.period - 1e-9
