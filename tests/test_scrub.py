@@ -105,3 +105,13 @@ def test_scrubbing_in_a_viewer_a_run_that_was_not_recorded_is_refused(lib, viewe
         scrubber(result, viewer)
     assert str(err.value).startswith(f"{HERE}:")
     assert scrubber(result).cycle == result.cycles - 1  # without a viewer: the plots alone
+
+
+def test_the_status_of_a_windowed_run_names_the_runs_cycle_not_the_kept_row(lib):
+    result = wb.Session(lib, scene="tabletop", trace_window=200).run("touch_table", timeout=10)
+    trace = result.trace
+    assert trace.dropped > 0
+    w = scrubber(result)
+    w.slider.value = trace.time[5]
+    assert w.cycle == 5
+    assert f"cycle {trace.dropped + 5}: " in w.status.value

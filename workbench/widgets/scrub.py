@@ -94,7 +94,8 @@ class Scrubber(widgets.VBox):
             frame = f", frame {k + 1}/{len(self.view.recording)} in the viewer"
         path = self.trace.path[i] or "(idle)"
         self.status.value = html.escape(
-            f"t = {self.trace.time[i]:.3f} s, cycle {i}: {path}{frame}")
+            # the run's cycle number: a windowed trace's row i is cycle dropped + i
+            f"t = {self.trace.time[i]:.3f} s, cycle {self.trace.dropped + i}: {path}{frame}")
 
 
 def scrubber(result: Any, viewer: Any = None, *,
