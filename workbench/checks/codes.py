@@ -71,13 +71,14 @@ CODES: dict[str, Code] = {c.code: c for c in (
          "Two tasks of one skill constrain the same coordinate. A skill is one priority "
          "level (a concurrency orders its sub-skills by priority: the paper, section IV); "
          "the workbench solves a skill's tasks one below the other, and the skill's errors "
-         "of a coordinate (what its monitors read) are those of its last task on it. So a "
+         "of a coordinate (what its monitors read) are those of its last task on it (a bound's "
+         "only where no other task constrains it). So a "
          "later task never acts on the shared coordinates, and a bound_task after a task is "
          "sacrificed to it whenever they disagree. A bound before a task (the task moving "
          "within it) is the bounded motion and is not warned about.",
          "The monitors read the later task's error: a motion that arrives where the first "
-         "task takes it never ends (it times out), and a bound after it reads zero error "
-         "inside its interval, so the skill may end at once, far from its target.",
+         "task takes it never ends (it times out); a bound after a task never holds it "
+         "back, so the motion may leave the interval the bound was written to keep.",
          "Constrain each coordinate in one task (select them with 'coordinates'), put a "
          "bound first, or put the tasks into sub-skills of a concurrency_skill, whose "
          "order is their priority."),

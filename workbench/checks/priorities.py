@@ -4,12 +4,12 @@ The paper prioritizes a concurrency's sub-skills by their order (section IV;
 DESIGN §6): a skill is one priority level, and its tasks share it. The
 workbench solves them one below the other in their order, and a skill's
 errors (what its monitors read) of a coordinate are those of its last task
-on it. So, of two tasks of one skill on the same coordinate:
+on it (a bound's only where no other task constrains it). So, of two tasks of one skill on the same coordinate:
 
 - a later task never acts on it (the earlier one fixes its velocity), and
   the monitors read the later task's error, not the earlier one's;
-- a ``bound_task`` after a task is sacrificed to it whenever they disagree,
-  and the monitors read the bound's error (zero inside its interval);
+- a ``bound_task`` after a task is sacrificed to it whenever they disagree:
+  it never bounds what that task moves (the monitors read the task's error);
 - a bound *before* a task is the bounded motion (the task moves within the
   bound) and is not warned about; nor are tasks of different skills (a
   ``hold_pose`` below a motion in a concurrency), at different levels by
@@ -46,8 +46,7 @@ def check(ctx: Context) -> Iterator[Warning_]:
                     if both:
                         said = ", ".join(both)
                         what = (f"the bound '{name}' is sacrificed to '{other}' whenever they "
-                                f"disagree, and the skill's monitors read the bound's error "
-                                f"of {said}" if bound else
+                                f"disagree, so it never bounds {said}" if bound else
                                 f"'{name}' never acts on {said}, and the skill's monitors "
                                 f"read its error, not the error of '{other}'")
                         yield Warning_(

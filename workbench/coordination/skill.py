@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from ..control.bound_task import BoundTask
 from ..control.task import Task, TaskSpec, update_tasks
 from ..instantiate import Implementation
 from ..kinematics.loop import KinematicLoop, LoopSpec
@@ -209,9 +210,16 @@ class Skill:
         if len(tasks) == 1:  # a copy: a monitor may keep or change the skill's errors
             self.errors = dict(tasks[0].errors)
         else:
+            # a coordinate's error is its last equality task's; a bound's only where no
+            # equality task constrains it (inside its interval a bound reads zero: after a
+            # tracking task on the same coordinate, it would end the motion at once)
             errors: dict[str, float] = {}
             for task in tasks:
-                errors.update(task.errors)
+                if isinstance(task, BoundTask):
+                    errors.update(task.errors)
+            for task in tasks:
+                if not isinstance(task, BoundTask):
+                    errors.update(task.errors)
             self.errors = errors
 
     def _task_wrench(self, task: Task) -> np.ndarray | None:

@@ -15,8 +15,8 @@
           </clone>
         </member>
       </clone>
-      <!-- W005: a bound below the task on z: sacrificed to it, and the monitor reads its
-           error of z (zero inside the bound), so the skill would succeed at once -->
+      <!-- W005: a bound below the task on z: sacrificed to it, so it never bounds z
+           (the skill's monitor reads the task's error) -->
       <clone id="floor" prototype="bound_task">
         <member id="coordinates">z</member>
         <member id="lower">0.02</member>
