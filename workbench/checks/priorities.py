@@ -4,7 +4,8 @@ The paper prioritizes a concurrency's sub-skills by their order (section IV;
 DESIGN §6): a skill is one priority level, and its tasks share it. The
 workbench solves them one below the other in their order, and a skill's
 errors (what its monitors read) of a coordinate are those of its last task
-on it (a bound's only where no other task constrains it). So, of two tasks of one skill on the same coordinate:
+on it (a bound's only where no other task constrains it). So, of two tasks
+of one skill on the same coordinate:
 
 - a later task never acts on it (the earlier one fixes its velocity), and
   the monitors read the later task's error, not the earlier one's;
