@@ -20,8 +20,11 @@ class Cause:
     """What raised the event a run ended with.
 
     ``kind`` says who raised it: a ``monitor`` (its condition held), a
-    ``script``, a ``skill`` (a composite with nothing to run ends at once) or the
-    ``solver`` (no joint velocity satisfied the priority stack). ``detail`` is
+    ``script``, a ``skill`` (a composite with nothing to run ends at once), the
+    ``solver`` (no joint velocity satisfied the priority stack, or the one found
+    would break a joint limit), the ``robot`` (a reading that is not finite, a
+    joint that jumped, a read that raised) or ``safety`` (the contact force over
+    the robot's ``max_contact_force``: ``force_limit_exceeded``). ``detail`` is
     the fault's text when an exception ended the run (the event is then
     ``error``), or the solver's status. ``event`` is the event as raised; a
     statechart's transition may have turned it into another on the way up
