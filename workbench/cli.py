@@ -205,8 +205,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     _one_file(args.file)
     lib = _library([args.file], args.robot, args.library)
     view = _skill(lib, args.file, args.skill, runnable=True)
-    html = _html_target(args.html, "--html")
-    _html_target(args.save, "--save")  # a bad target is said before the run, not after it
+    html = _file_target(args.html, "--html")
+    _file_target(args.save, "--save")  # a bad target is said before the run, not after it
     from .session import Session
 
     viewer = None
@@ -238,9 +238,9 @@ def cmd_run(args: argparse.Namespace) -> int:
             viewer.close()
 
 
-def _html_target(path: str | None, flag: str) -> Path | None:
-    """The --html (or --save) file, checked before the run (a write error afterwards
-    still exits 2)."""
+def _file_target(path: str | None, flag: str) -> Path | None:
+    """The file `flag` (--html, --save, sweep's -o) names, checked before the run (a
+    write error afterwards still exits 2)."""
     if path is None:
         return None
     out = Path(path)
@@ -406,6 +406,7 @@ def _cmd_diff(args: argparse.Namespace) -> int:
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from .cli_sweep import cmd_sweep
     _one_file(args.file)
+    _file_target(args.output, "-o")
     view = _skill(_library([args.file], args.robot, args.library), args.file, args.skill,
                   runnable=True)
     return cmd_sweep(args, view)

@@ -69,17 +69,6 @@ def _grids(items: list[str]) -> dict[str, list[Any]]:
     return out
 
 
-def _output(path: str | None) -> Path | None:
-    if path is None:
-        return None
-    out = Path(path)
-    if out.is_dir():
-        raise WorkbenchError(f"-o {path}: is a folder; name the file to write")
-    if not out.parent.is_dir():
-        raise WorkbenchError(f"-o {path}: folder {out.parent} does not exist")
-    return out
-
-
 def _client(address: str) -> Any:
     from distributed import Client
 
@@ -94,7 +83,7 @@ def cmd_sweep(args: argparse.Namespace, view: Parameter) -> int:
 
     perturb = _sigmas(args.perturb_sigma)
     grids = _grids(args.set)
-    output = _output(args.output)
+    output = Path(args.output) if args.output else None  # checked by cli._cmd_sweep
     if args.workers is not None and args.scheduler:
         raise WorkbenchError("--workers and --scheduler: give one (local processes, or a "
                              "dask.distributed scheduler)")

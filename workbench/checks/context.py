@@ -60,6 +60,15 @@ class Context:
         """`skill` and its sub-skills, depth-first."""
         yield from walk(skill, lambda p: list(p["skills"]) if p.is_a("skill") else [])
 
+    def sub_skills(self) -> Iterator[Parameter]:
+        """Every skill of the given skills' trees, each path once."""
+        seen: set[str] = set()
+        for top in self.skills():
+            for skill in self.skill_tree(top):
+                if skill.path not in seen:
+                    seen.add(skill.path)
+                    yield skill
+
     @cached_property
     def nodes(self) -> dict[str, list[Node]]:
         """Every definition node of every top-level id, by id (meta included)."""

@@ -24,35 +24,30 @@ from .context import Context, Warning_
 
 
 def check(ctx: Context) -> Iterator[Warning_]:
-    seen: set[str] = set()
-    for top in ctx.skills():
-        for skill in ctx.skill_tree(top):
-            if skill.path in seen:
+    for skill in ctx.sub_skills():
+        yield from _trajectories(skill)
+        for task in skill["tasks"]:
+            try:
+                chosen = conventions.selected(skill, task["coordinates"])
+            except WorkbenchError:
+                continue  # an error of its own, reported by the strict check
+            if task.is_a("bound_task"):
+                for end in ("lower", "upper"):
+                    if end in task:
+                        yield from _length(task[end], chosen, [],
+                                           "coordinate of the task")
                 continue
-            seen.add(skill.path)
-            yield from _trajectories(skill)
-            for task in skill["tasks"]:
-                try:
-                    chosen = conventions.selected(skill, task["coordinates"])
-                except WorkbenchError:
-                    continue  # an error of its own, reported by the strict check
-                if task.is_a("bound_task"):
-                    for end in ("lower", "upper"):
-                        if end in task:
-                            yield from _length(task[end], chosen, [],
-                                               "coordinate of the task")
+            for assignment in task["controller_assignments"]:
+                controller = (assignment["controller"].content
+                              if "controller" in assignment else None)
+                if controller is None or "velocity" not in controller \
+                        or not controller.is_a("velocity_feedforward_controller"):
                     continue
-                for assignment in task["controller_assignments"]:
-                    controller = (assignment["controller"].content
-                                  if "controller" in assignment else None)
-                    if controller is None or "velocity" not in controller \
-                            or not controller.is_a("velocity_feedforward_controller"):
-                        continue
-                    own = assignment["coordinates"].value if "coordinates" in assignment \
-                        else None
-                    assigned = [c for c in chosen if own is None or c in own]
-                    yield from _length(controller["velocity"], assigned, [],
-                                       "coordinate assigned to it")
+                own = assignment["coordinates"].value if "coordinates" in assignment \
+                    else None
+                assigned = [c for c in chosen if own is None or c in own]
+                yield from _length(controller["velocity"], assigned, [],
+                                   "coordinate assigned to it")
 
 
 _LIMITS = ("max_velocity", "max_acceleration", "max_jerk")

@@ -27,35 +27,30 @@ from .context import Context, Warning_
 
 
 def check(ctx: Context) -> Iterator[Warning_]:
-    seen: set[str] = set()
-    for top in ctx.skills():
-        for skill in ctx.skill_tree(top):
-            if skill.path in seen:
-                continue
-            seen.add(skill.path)
-            earlier: list[tuple[str, set[str]]] = []  # the equality tasks before
-            every = conventions.feature_coordinates(skill)
-            for task in skill["tasks"]:
-                try:
-                    chosen = set(conventions.selected(skill, task["coordinates"]))
-                except WorkbenchError:
-                    continue  # an error of its own, reported by the strict check
-                name = str(task.id or task.path)
-                bound = task.is_a("bound_task")
-                for other, coordinates in earlier:
-                    both = [c for c in every if c in chosen & coordinates]
-                    if both:
-                        said = ", ".join(both)
-                        what = (f"the bound '{name}' is sacrificed to '{other}' whenever they "
-                                f"disagree, so it never bounds {said}" if bound else
-                                f"'{name}' never acts on {said}, and the skill's monitors "
-                                f"read its error, not the error of '{other}'")
-                        yield Warning_(
-                            "W005", f"tasks '{other}' and '{name}' of {skill.path} share its "
-                            f"priority and both constrain {said}: {what} (constrain each "
-                            "coordinate in one task, put a bound first, or move one task "
-                            "into a sub-skill of a concurrency, ordered by priority)",
-                            task.where)
-                        break
-                if not bound:
-                    earlier.append((name, chosen))
+    for skill in ctx.sub_skills():
+        earlier: list[tuple[str, set[str]]] = []  # the equality tasks before
+        every = conventions.feature_coordinates(skill)
+        for task in skill["tasks"]:
+            try:
+                chosen = set(conventions.selected(skill, task["coordinates"]))
+            except WorkbenchError:
+                continue  # an error of its own, reported by the strict check
+            name = str(task.id or task.path)
+            bound = task.is_a("bound_task")
+            for other, coordinates in earlier:
+                both = [c for c in every if c in chosen & coordinates]
+                if both:
+                    said = ", ".join(both)
+                    what = (f"the bound '{name}' is sacrificed to '{other}' whenever they "
+                            f"disagree, so it never bounds {said}" if bound else
+                            f"'{name}' never acts on {said}, and the skill's monitors "
+                            f"read its error, not the error of '{other}'")
+                    yield Warning_(
+                        "W005", f"tasks '{other}' and '{name}' of {skill.path} share its "
+                        f"priority and both constrain {said}: {what} (constrain each "
+                        "coordinate in one task, put a bound first, or move one task "
+                        "into a sub-skill of a concurrency, ordered by priority)",
+                        task.where)
+                    break
+            if not bound:
+                earlier.append((name, chosen))

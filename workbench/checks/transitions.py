@@ -23,12 +23,9 @@ from .events import Chart, chart, kind
 
 
 def _charts(ctx: Context) -> Iterator[Chart]:
-    seen: set[str] = set()
-    for top in ctx.skills():
-        for skill in ctx.skill_tree(top):
-            if kind(skill) == "statechart_skill" and skill.path not in seen:
-                seen.add(skill.path)
-                yield chart(skill, ctx.events)
+    for skill in ctx.sub_skills():
+        if kind(skill) == "statechart_skill":
+            yield chart(skill, ctx.events)
 
 
 def unhandled(ctx: Context) -> Iterator[Warning_]:
