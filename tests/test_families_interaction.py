@@ -178,6 +178,17 @@ def test_log_records_the_tool_going_down_every_tenth_of_a_second(
     assert lines[0].startswith("0.000: t_log.skills.log: x=")
 
 
+def test_a_log_that_timed_out_has_its_rows_in_the_file_so_far(
+        lib: wb.Library, tmp_path: Path) -> None:
+    out = tmp_path / "forever.csv"
+    lib["log"].clone("log_forever", tool="grip_point", file=str(out))
+    result = Session(lib, scene="tabletop").run("log_forever", timeout=0.5)
+    assert result.status == "timed out"
+    rows = list(csv.reader(out.open()))
+    assert rows[0] == ["time", "x", "y", "z", "fx", "fy", "fz"]
+    assert len(rows) - 1 == pytest.approx(0.5 / 0.1, abs=1)  # a row every tenth of a second
+
+
 def test_log_of_an_unknown_value_is_refused_at_its_line(tmp_path: Path) -> None:
     path = tmp_path / "bad_log.xml"
     path.write_text("""<library>

@@ -61,7 +61,9 @@ class LogScript(Script):
         self._next = cycle.time
         if self.file:
             try:
-                self._out = Path(self.file).open("w")
+                # line-buffered: each row is in the file as it is logged, also while a
+                # run is paused or after it timed out (the skill then has not stopped)
+                self._out = Path(self.file).open("w", buffering=1)
             except OSError as err:
                 raise self.error(f"cannot write {self.file}: {err.strerror}") from None
             self._out.write(",".join(["time", *self.values]) + "\n")
