@@ -162,10 +162,7 @@ def restriction_problem(view: Parameter, value: object) -> str | None:
                for layer in view.resolved().layers()):
         return None
     r = view.meta["restrictions"]
-    try:
-        return violation(value, r["enum"].value, r["min"].value, r["max"].value)
-    except WorkbenchError as err:  # a file's restrictions that are not the core's shape
-        raise WorkbenchError(err.message, r.where or view.where) from None
+    return violation(value, r["enum"].value, r["min"].value, r["max"].value)
 
 
 def _check_nested(lib: Owner, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
