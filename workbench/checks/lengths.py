@@ -35,10 +35,7 @@ def check(ctx: Context) -> Iterator[Warning_]:
             if task.is_a("bound_task"):
                 for end in ("lower", "upper"):
                     if end in task:
-                        # as the run takes them: one, one per coordinate of the task,
-                        # or one per feature coordinate (conventions.per_coordinate)
-                        yield from _length(task[end], chosen,
-                                           conventions.feature_coordinates(skill),
+                        yield from _length(task[end], chosen, [],
                                            "coordinate of the task")
                 continue
             for assignment in task["controller_assignments"]:
