@@ -177,6 +177,12 @@ class Skill:
         self.loops = [KinematicLoop.from_spec(loop, tree) for loop in spec.loops]
         self.coordinate_names: tuple[str, ...] = spec.coordinates
         self.tasks: list[Task] = [Task.from_spec(t, self.loops[0]) for t in spec.tasks]
+        # the order the skill's errors are merged in, later ones winning: a coordinate's
+        # error is its last equality task's, a bound's only where no equality task
+        # constrains it (inside its interval a bound reads zero: after a tracking task on
+        # the same coordinate, it would end the motion at once)
+        self._error_order = ([t for t in self.tasks if isinstance(t, BoundTask)]
+                             + [t for t in self.tasks if not isinstance(t, BoundTask)])
 
     # ------------------------------------------------------------ lifecycle
     def start(self, cycle: Cycle) -> None:
@@ -210,16 +216,9 @@ class Skill:
         if len(tasks) == 1:  # a copy: a monitor may keep or change the skill's errors
             self.errors = dict(tasks[0].errors)
         else:
-            # a coordinate's error is its last equality task's; a bound's only where no
-            # equality task constrains it (inside its interval a bound reads zero: after a
-            # tracking task on the same coordinate, it would end the motion at once)
             errors: dict[str, float] = {}
-            for task in tasks:
-                if isinstance(task, BoundTask):
-                    errors.update(task.errors)
-            for task in tasks:
-                if not isinstance(task, BoundTask):
-                    errors.update(task.errors)
+            for task in self._error_order:
+                errors.update(task.errors)
             self.errors = errors
 
     def _task_wrench(self, task: Task) -> np.ndarray | None:
