@@ -339,9 +339,9 @@ class ControlLoop:
         try:
             qdot = self.weighted.solve(self.weighted.weigh(self._levels), self.dt)
         except Exception as err:  # noqa: BLE001 - mink raises when its QP has no solution
-            return SolveResult(self._zero.copy(), False, f"mink.solve_ik failed: {err}")
+            return refused(self._zero, f"mink.solve_ik failed: {err}")
         if not np.all(np.isfinite(qdot)):
-            return SolveResult(self._zero.copy(), False, "mink.solve_ik returned NaN")
+            return refused(self._zero, "mink.solve_ik returned NaN")
         return SolveResult(qdot, True, "optimal (weighted)")
 
     def _fail(self, err: Exception, row: bool = False) -> None:

@@ -141,8 +141,9 @@ class Safety:
         """`reading` past its quick test: the moves, q̇ and wrench (one sum of squares
         again, then each move), the force, the joints' offsets from mid-range."""
         checked = self._checked
-        if not checked.dot(checked) <= 1.0:
-            if not (math.isfinite(checked.dot(checked)) and _largest(np.abs(self._moves)) <= 1.0):
+        squares = checked.dot(checked)
+        if not squares <= 1.0:
+            if not (math.isfinite(squares) and _largest(np.abs(self._moves)) <= 1.0):
                 fault = self._reading_fault(state, root, time, index)
                 if fault is not None:
                     return fault
