@@ -15,6 +15,7 @@ from collections.abc import Iterator
 from ..errors import WorkbenchError
 from ..instantiate import implementation, natives
 from ..model import Parameter, walk
+from ..spec.loops import value_where
 from .context import Context, Warning_
 
 
@@ -60,8 +61,7 @@ def _unknown(ctx: Context, view: Parameter, names: list[object],
     missing = [n for n in names if isinstance(n, str) and n and n not in known]
     if not missing:
         return
-    source = view.explain().source
-    where = source.where if source is not None and source.where else view.where
+    where = value_where(view) or view.where
     said = ", ".join(f"'{n}'" for n in missing)
     yield Warning_("W006", f"{view.path}: scene '{ctx.scene}' has no frame {said} (its "
                    f"frames: {', '.join(sorted(known))})", where)

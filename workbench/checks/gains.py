@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..model import Parameter, walk
+from ..spec.loops import value_where
 from .context import Context, Warning_
 
 
@@ -32,8 +33,7 @@ def check(ctx: Context) -> Iterator[Warning_]:
             if not gains or any(g.value for g in gains):
                 continue
             first = gains[0]
-            source = first.explain().source
-            where = source.where if source is not None and source.where else view.where
+            where = value_where(first) or view.where
             values = ", ".join(f"{g.id} = {g.value}" for g in gains)
             yield Warning_("W007", f"{view.path} ({view.prototype}) has no gain ({values}): "
                            "its coordinates never move towards their desired values", where)

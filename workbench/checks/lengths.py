@@ -20,6 +20,7 @@ from collections.abc import Iterator
 
 from ..errors import WorkbenchError
 from ..model import Parameter, conventions
+from ..spec.loops import value_where
 from .context import Context, Warning_
 
 
@@ -78,8 +79,7 @@ def _length(values: Parameter, coordinates: list[str], every: list[str],
     if not isinstance(given, list) or len(given) in (1, len(coordinates)) \
             or (every and len(given) == len(every)):
         return
-    source = values.explain().source
-    where = source.where if source is not None and source.where else values.where
+    where = value_where(values) or values.where
     yield Warning_("W009", f"{values.path} has {len(given)} values for "
                    f"{len(coordinates)} coordinates ({', '.join(coordinates)}): give one for "
                    f"all, or one per {each}", where)

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 
 from ..coordination.events import SUCCEEDED
 from ..model import Parameter
+from ..spec.loops import value_where
 from .context import Context, Warning_
 from .events import Chart, chart, kind
 
@@ -66,8 +67,4 @@ def never_fire(ctx: Context) -> Iterator[Warning_]:
 
 def _event_where(t: Parameter) -> str | None:
     """The line of the transition's event, where written; else the transition's."""
-    if "event" in t:
-        source = t["event"].explain().source
-        if source is not None and source.where:
-            return source.where
-    return t.where
+    return (value_where(t["event"]) if "event" in t else None) or t.where

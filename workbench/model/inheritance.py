@@ -59,7 +59,7 @@ def dict_child(chain: Chain, key: str, global_chain: GlobalChain) -> Chain | Non
     # a loop, not recursion: a chain may be as long as `store.MAX_CHAIN`
     edits: list[Node] = []
     for layer in chain:
-        e = next((e for e in layer.entries if e.id == key), None)
+        e = layer.find_entry(key)
         if e is None:
             continue
         if e.tag != MEMBER:
