@@ -197,3 +197,33 @@ def test_the_papers_listing_6_as_printed_is_warned_about_its_elided_controller(
     assert "listings.xml:67: warning: W010: task 'tracking_task': coordinates roll, pitch, " \
         "yaw have no controller (no controller_assignment lists them): hold_pose, " \
         "my_approach cannot run as it is" in err
+
+
+BOUND_PER_FEATURE = """<library>
+  <clone id="floor_by_feature" prototype="lin_motion">
+    <member id="tool">grip_point</member>
+    <member id="target">component_1</member>
+    <member id="axes">x</member>
+    <member id="offsets">0.05</member>
+    <member id="tasks">
+      <clone id="floor" prototype="bound_task">
+        <member id="coordinates">z</member>
+        <member id="lower">-1, -1, 0.02, -1, -1, -1</member>
+      </clone>
+    </member>
+  </clone>
+</library>
+"""
+
+
+def test_a_bound_with_one_value_per_feature_coordinate_is_no_w009_as_the_run_takes_it(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    import workbench as wb
+
+    path = tmp_path / "floor.xml"
+    path.write_text(BOUND_PER_FEATURE)
+    _, _, err = check(capsys, str(path))
+    assert "W009" not in err, err
+    lib = wb.load(path, library=True, robot="panda")
+    result = wb.Session(lib).run("floor_by_feature", timeout=10)
+    assert result.event == "succeeded", result.message

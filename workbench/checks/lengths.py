@@ -35,7 +35,10 @@ def check(ctx: Context) -> Iterator[Warning_]:
             if task.is_a("bound_task"):
                 for end in ("lower", "upper"):
                     if end in task:
-                        yield from _length(task[end], chosen, [],
+                        # as the run takes them: one, one per coordinate of the task,
+                        # or one per feature coordinate (conventions.per_coordinate)
+                        yield from _length(task[end], chosen,
+                                           conventions.feature_coordinates(skill),
                                            "coordinate of the task")
                 continue
             for assignment in task["controller_assignments"]:
