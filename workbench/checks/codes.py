@@ -114,7 +114,8 @@ CODES: dict[str, Code] = {c.code: c for c in (
          "A list of values per coordinate with the wrong length: a "
          "velocity_feedforward_controller's velocity (one value, or one per coordinate "
          "assigned to it), a bound_task's lower or upper (one value, one per coordinate "
-         "of the task, or one per feature coordinate), a trajectory_script's max_velocity, max_acceleration or max_jerk "
+         "of the task, or one per feature coordinate), a trajectory_script's max_velocity, "
+         "max_acceleration or max_jerk "
          "(one value, one per coordinate of the task it moves, or one per feature "
          "coordinate). A task's desired (offsets) and a control-error monitor's errors of "
          "the wrong length are errors of the strict check, not warnings.",

@@ -7,8 +7,8 @@ run would find, and `workbench check` warns about:
 - a ``velocity_feedforward_controller``'s ``velocity``: one value for all its
   coordinates, or one per coordinate assigned to it (the task's coordinates
   among the assignment's ``coordinates``);
-- a ``bound_task``'s ``lower`` and ``upper``: one for all, or one per
-  coordinate of the task;
+- a ``bound_task``'s ``lower`` and ``upper``: one for all, one per
+  coordinate of the task, or one per feature coordinate;
 - a ``trajectory_script``'s limits (``max_velocity``, ``max_acceleration``,
   ``max_jerk``): one for all, one per coordinate of the skill's first task (the
   one it moves), or one per feature coordinate.
