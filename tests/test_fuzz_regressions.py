@@ -234,3 +234,22 @@ def test_600_dictionaries_each_holding_the_next_by_reference_are_refused_when_re
     for _ in range(10):
         expected = {"next": expected}
     assert lib["t590"].value == expected  # ten deep reads as it did
+
+
+def test_restrictions_of_another_shape_are_refused_at_their_line(tmp_path: Path) -> None:
+    path = tmp_path / "odd_restrictions.xml"
+    path.write_text("""<library>
+  <type id="my_period" prototype="float">
+    <meta>
+      <clone id="restrictions" prototype="dictionary">
+        <clone id="min" prototype="float">0</clone>
+      </clone>
+    </meta>
+    <data>0.1</data>
+  </type>
+</library>
+""")
+    with pytest.raises(wb.WorkbenchError) as refused:
+        wb.load(path)
+    assert str(refused.value) == (f"{path}:4: error: 'my_period.meta.restrictions' has no "
+                                  "member 'enum'")

@@ -162,7 +162,10 @@ def restriction_problem(view: Parameter, value: object) -> str | None:
                for layer in view.resolved().layers()):
         return None
     r = view.meta["restrictions"]
-    return violation(value, r["enum"].value, r["min"].value, r["max"].value)
+    try:
+        return violation(value, r["enum"].value, r["min"].value, r["max"].value)
+    except WorkbenchError as err:  # a file's restrictions that are not the core's shape
+        raise WorkbenchError(err.message, r.where or view.where) from None
 
 
 def _check_nested(lib: Owner, view: Parameter, node: Node, report) -> None:  # noqa: ANN001
