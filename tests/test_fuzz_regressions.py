@@ -253,3 +253,23 @@ def test_restrictions_of_another_shape_are_refused_at_their_line(tmp_path: Path)
         wb.load(path)
     assert str(refused.value) == (f"{path}:4: error: 'my_period.meta.restrictions' has no "
                                   "member 'enum'")
+
+
+def test_a_skill_type_without_its_tasks_list_is_an_error_at_its_line(tmp_path: Path) -> None:
+    # the checks fuzz met it in CI: the core's skill type, its tasks list deleted, loaded
+    # without the core; the strict check passes (no feature coordinates), W005 read tasks
+    core = wb.SKILLS / "core"
+    text = (core / "skill.xml").read_text()
+    start = text.index('      <type id="tasks"')
+    end = text.index("</type>", start) + len("</type>\n")
+    path = tmp_path / "skill.xml"
+    path.write_text(text[:start] + text[end:])
+    lib = wb.load(*(core / f for f in ("implementation.xml", "kinematics.xml", "robot.xml")),
+                  wb.robot_descriptor("panda"), core=False)
+    before = set(lib.ids())
+    lib.load(path)
+    new = [k for k in lib.ids() if k not in before]
+    with pytest.raises(wb.WorkbenchError) as err:
+        wb.checks.warnings(lib, new)
+    assert str(err.value) == (f"{wb.dsl.reader.display_path(path)}:4: error: 'skill' has no "
+                              "member 'tasks'")

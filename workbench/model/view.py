@@ -298,7 +298,9 @@ class View:
     def _no_child(self, key: Key) -> WorkbenchError:
         res = self.resolved()
         kind = res.kind
-        where = _caller()
+        # from the package's own reading (a check, a run's spec) there is no Python caller:
+        # the place is the parameter's definition, which lacks the member
+        where = _caller() or res.where
         if isinstance(key, int):
             return WorkbenchError(f"'{self.path}' has no item {key} (it has {len(self)})", where)
         if kind not in ("dictionary", "list", "nested"):
