@@ -4,7 +4,10 @@ Prints where a cycle's wall time goes, the real-time factor against a
 baseline measured in the same run (the same physics stepped with nothing
 else: the ceiling any controller can reach), and, last, one JSON line with
 ``realtime_factor``; ``controller_share`` = real-time factor / physics-only
-real-time factor (what share of the ceiling the controller keeps; goal ≥ 0.35), and
+real-time factor (what share of the ceiling the controller keeps; goal ≥ 0.35);
+``io_only_share``, the same share for the robot interface driven with no controller
+(each cycle a read, the run's own q̇ commanded, the physics): the most any controller
+can keep; and
 ``controller_share_cpu``, the same ratio by the CPU time of the thread (the physics
 baseline's over the run's: what other processes take of the machine left out);
 ``coordination_overhead_us``, per cycle: monitors, events,
@@ -169,6 +172,25 @@ def cycle_percentiles(lib: wb.Library, rate: float, q: float = 99.9) -> dict[str
         "cycles": len(compute), "median_compute": float(np.median(compute) * 1e6)}
 
 
+def io_only(session: wb.Session, qdots: list[np.ndarray]) -> float:
+    """Wall seconds for driving the plant through the robot interface with no controller:
+    each cycle a `read`, the `command` of the run's own q̇ of that cycle (the same motion,
+    so the same physics) and `wait_cycle`. Its share of the physics-only ceiling is the
+    most any controller on this interface can keep."""
+    session.start("shuttle")
+    runner = session.runner
+    assert runner is not None
+    runner.start()
+    robot = runner.robot
+    read, command, wait = robot.read, robot.command, robot.wait_cycle
+    t0 = time.perf_counter()
+    for qdot in qdots:
+        read()
+        command(qdot)
+        wait()
+    return time.perf_counter() - t0
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--rate", type=float, default=250.0, metavar="HZ",
@@ -178,7 +200,7 @@ def main() -> None:
         lib = wb.load(application(Path(tmp)), library=True, robot="panda")
     session = wb.Session(lib, scene="tabletop", rate=rate)
     best = None
-    base = base_cpu = run_cpu = float("inf")
+    base = base_cpu = run_cpu = io = float("inf")
     for _ in range(3):   # runs and the physics baseline alternate: both see the same load
         found = one_run(session)
         if best is None or found[1].wall < best[1].wall:
@@ -186,6 +208,7 @@ def main() -> None:
         run_cpu = min(run_cpu, found[4])
         wall, cpu = physics_only(found[0].sim_time)
         base, base_cpu = min(base, wall), min(base_cpu, cpu)
+        io = min(io, io_only(session, found[0].trace.qdot))
     assert best is not None
     result, runner, command, switch, _cpu = best
     n = result.cycles
@@ -196,6 +219,7 @@ def main() -> None:
     per["skill switches"] = switch.seconds / n * 1e6
     physics_factor = result.sim_time / base
     share = result.realtime_factor / physics_factor
+    io_share = base / io  # the ceiling of the robot interface: its I/O, no controller
     share_cpu = base_cpu / run_cpu  # the same ratio by CPU time: the machine's other load out
     fast = cycle_percentiles(lib, 1000.0)
     print(f"application: {result.sim_time:.2f} s simulated in {runner.wall:.2f} s wall, "
@@ -207,6 +231,9 @@ def main() -> None:
     print(f"real-time factor {result.realtime_factor:.1f}× (physics alone "
           f"{physics_factor:.1f}×: the controller keeps {share:.2f} of the ceiling; by CPU "
           f"time {share_cpu:.2f})")
+    print(f"the robot interface alone (read, the run's q̇ commanded, physics; no controller):"
+          f" {io / n * 1e6:.1f} µs a cycle, {io_share:.2f} of the ceiling; the controller's "
+          f"{(runner.wall - io) / n * 1e6:.1f} µs a cycle take the rest")
     print(f"at 1 kHz, {fast['cycles']} cycles: compute median {fast['median_compute']:.0f} µs, "
           f"p99.9 {fast['compute']:.0f} µs (wall {fast['wall']:.0f} µs; with the physics "
           f"{fast['with_physics']:.0f} µs)")
@@ -219,6 +246,7 @@ def main() -> None:
                       "skill_switch_us": round(per["skill switches"], 2),
                       "cycle_us": round(runner.wall / n * 1e6, 1),
                       "physics_only_realtime_factor": round(physics_factor, 1),
+                      "io_only_share": round(io_share, 3),
                       "p999_us_1khz": round(fast["compute"], 1),
                       "p999_wall_us_1khz": round(fast["wall"], 1)}))
 
