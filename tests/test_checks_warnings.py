@@ -227,3 +227,12 @@ def test_a_bound_with_one_value_per_feature_coordinate_is_no_w009_as_the_run_tak
     lib = wb.load(path, library=True, robot="panda")
     result = wb.Session(lib).run("floor_by_feature", timeout=10)
     assert result.event == "succeeded", result.message
+
+
+def test_a_monitor_type_leaving_its_event_undefined_raises_its_class_default_as_in_a_run(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    # read as succeeded (the checks' old reading), the transitions on threshold_reached,
+    # next and done never fired (W004) and succeeded was unhandled (W003)
+    status, _out, err = check(capsys, "--strict", str(DATA / "default_events.xml"))
+    assert status == 0, err
+    assert codes(err) == [], err

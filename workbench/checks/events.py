@@ -2,8 +2,11 @@
 
 `ending_events(skill)` follows the coordination rules without running anything:
 
-- a monitor raises its ``event`` (undefined: ``succeeded``) and any other
-  event it names in a member ``*_event`` (``missed_event``, ``done_event``);
+- a monitor raises what its class's `Monitor.events` says: its ``event``
+  (undefined: the class's default, ``succeeded`` for most, ``threshold_reached``
+  for a threshold monitor, ``next`` for a frame-list monitor) and any other
+  event it names in a member ``*_event`` (a frame list's ``done_event``, default
+  ``done``; a gripper's ``missed_event`` only with its ``min_opening``);
 - a plain skill ends with its monitors' events;
 - a sequence reaches a sub-skill only when every one before it can end with
   ``succeeded``; it ends with any other event of a sub-skill it reaches, and
@@ -23,7 +26,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from ..components.base import Monitor
 from ..coordination.events import SUCCEEDED
+from ..errors import WorkbenchError
 from ..model import Parameter
 
 Events = frozenset[str] | None
@@ -55,16 +60,26 @@ def _python_class(param: Parameter) -> tuple[str, str] | None:
     return None if found is None else (found[0], found[1])
 
 
-def monitor_events(monitor: Parameter) -> set[str]:
-    """The events a monitor can raise: its ``event`` and its other ``*_event`` members."""
-    out: set[str] = set()
-    for child in monitor:
-        name = child.id or ""
-        if name == "event":
-            out.add(child.value or SUCCEEDED)
-        elif name.endswith("_event") and isinstance(child.value, str) and child.value:
-            out.add(child.value)
-    return out or {SUCCEEDED}
+def monitor_events(monitor: Parameter) -> list[str]:
+    """The events a monitor can raise, in order (its ``event`` first), as its class's
+    `Monitor.events` reads them from the monitor's plain values (a class that is not
+    a `Monitor`, or cannot be imported: `Monitor`'s reading)."""
+    values = {child.id: child.value for child in monitor
+              if child.id is not None and child.kind not in _COMPOSITE}
+    return _monitor_class(monitor).events(values)
+
+
+_COMPOSITE = ("dictionary", "list", "nested")
+
+
+def _monitor_class(monitor: Parameter) -> type[Monitor]:
+    from ..instantiate import implementation_class
+
+    try:
+        found = implementation_class(monitor)
+    except WorkbenchError:  # not allowed or not importable: an error of its own
+        return Monitor
+    return found if isinstance(found, type) and issubclass(found, Monitor) else Monitor
 
 
 @dataclass
@@ -148,7 +163,7 @@ def _ending_events(skill: Parameter, cache: dict[str, Events]) -> Events:
         return None
     out: set[str] = set()
     for monitor in skill["monitors"]:
-        out |= monitor_events(monitor)
+        out.update(monitor_events(monitor))
     subs = list(skill["skills"])
     if what == "sequence_skill":
         for sub in subs:

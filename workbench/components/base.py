@@ -33,7 +33,8 @@ Per run, for the skill that holds it:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from ..coordination.events import SUCCEEDED
 from ..errors import WorkbenchError
@@ -86,11 +87,29 @@ class Monitor(Component):
 
     `check` is called once per control cycle, after the robot state is read
     and the skill's tasks are evaluated, before the command is sent. Return
-    the event name, or None. An undefined ``event`` means ``succeeded``.
+    the event name, or None. An undefined ``event`` means `DEFAULT_EVENT`
+    (``succeeded``, unless the class says otherwise).
     """
 
+    DEFAULT_EVENT: ClassVar[str] = SUCCEEDED
+    """The event raised when the parameter leaves ``event`` undefined."""
+
     def __init__(self, event: str | None = None, **extra: Any) -> None:
-        self.event = event or SUCCEEDED
+        self.event = event or self.DEFAULT_EVENT
+
+    @classmethod
+    def events(cls, values: Mapping[str, Any]) -> list[str]:
+        """The events a monitor of this class can raise, read from its parameter's
+        plain values by member id (undefined ones absent or None) without building it:
+        what the static checks and the statechart diagram show. The default: its
+        ``event`` (undefined: `DEFAULT_EVENT`) and every other ``*_event`` given; a
+        class raising events otherwise says so here. In that order, each once."""
+        found = [values.get("event") or cls.DEFAULT_EVENT]
+        for key, value in values.items():
+            if key.endswith("_event") and isinstance(value, str) and value \
+                    and value not in found:
+                found.append(value)
+        return found
 
     def check(self, cycle: Cycle) -> str | None:
         raise NotImplementedError

@@ -33,6 +33,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, cast
 
+from ..checks.events import monitor_events
 from ..coordination.concurrency import ConcurrencySkill
 from ..coordination.events import SUCCEEDED
 from ..coordination.sequence import SequenceSkill
@@ -45,8 +46,6 @@ from ..model import Parameter
 SEQUENCE, CONCURRENCY, STATECHART, SKILL = "sequence", "concurrency", "statechart", "skill"
 _KINDS = ((StatechartSkill, STATECHART), (ConcurrencySkill, CONCURRENCY),
           (SequenceSkill, SEQUENCE))
-# An extra event a monitor raises only when another of its members is given.
-_ONLY_WITH = {"missed_event": "min_opening"}
 
 
 @dataclass(frozen=True)
@@ -202,25 +201,8 @@ def _transition(t: Parameter) -> TransitionSpec:
 def _monitor_events(param: Parameter) -> tuple[str, ...]:
     out: list[str] = []
     for monitor in param["monitors"]:
-        out.append(_text(monitor, "event") or SUCCEEDED)
-        for member in monitor:
-            key = member.id
-            if key is None or key == "event" or not key.endswith("_event"):
-                continue
-            needs = _ONLY_WITH.get(key)
-            if needs is not None and _text(monitor, needs) is None:
-                continue
-            event = _text(monitor, key)
-            if event:
-                out.append(event)
+        out.extend(monitor_events(monitor))
     return _unique(out)
-
-
-def _text(param: Parameter, key: str) -> str | None:
-    if key not in param:
-        return None
-    value = param[key].value
-    return None if value is None else str(value)
 
 
 def _unique(items: list[Any]) -> tuple[Any, ...]:

@@ -4,6 +4,7 @@ a statechart that works through a list of frames;
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from ...instantiate import natives
@@ -23,6 +24,15 @@ class FrameListMonitor(Monitor):
     Checked after the skill's scripts started: with a ``next_frame_script`` in
     the same skill, in the cycle the skill starts."""
 
+    DEFAULT_EVENT = "next"
+    DEFAULT_DONE_EVENT = "done"
+
+    @classmethod
+    def events(cls, values: Mapping[str, Any]) -> list[str]:
+        found = super().events(values)
+        done = values.get("done_event") or cls.DEFAULT_DONE_EVENT
+        return found if done in found else [*found, done]
+
     @classmethod
     def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
         arguments = natives(param)
@@ -31,9 +41,9 @@ class FrameListMonitor(Monitor):
 
     def __init__(self, frame: str, event: str | None = None,
                  done_event: str | None = None) -> None:
-        super().__init__(event or "next")
+        super().__init__(event)
         self.frame = frame
-        self.done_event = done_event or "done"
+        self.done_event = done_event or self.DEFAULT_DONE_EVENT
         self._list: FrameListScript | None = None
 
     def start(self, cycle: Cycle) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from ...coordination.events import GRASP_FAILED
@@ -19,6 +20,15 @@ class GripperMonitor(Monitor):
     the skill started (the command needs a moment to set them moving). With
     `min_opening`, fingers that stopped closer than that closed on nothing:
     `missed_event` is raised instead (a grasp that missed its part)."""
+
+    @classmethod
+    def events(cls, values: Mapping[str, Any]) -> list[str]:
+        """Its event; `missed_event` (default ``grasp_failed``) only with `min_opening`."""
+        found = [values.get("event") or cls.DEFAULT_EVENT]
+        missed = values.get("missed_event") or GRASP_FAILED
+        if values.get("min_opening") is not None and missed not in found:
+            found.append(missed)
+        return found
 
     @classmethod
     def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:

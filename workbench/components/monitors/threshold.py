@@ -26,10 +26,12 @@ class ThresholdMonitor(Monitor):
     for |τ|), tared at the start of the run; raises its event after `samples`
     cycles in a row for which the comparison holds."""
 
+    DEFAULT_EVENT = THRESHOLD_REACHED
+
     @classmethod
     def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
         arguments = natives(param)
-        arguments["event"] = arguments.get("event") or THRESHOLD_REACHED
+        arguments["event"] = arguments.get("event") or cls.DEFAULT_EVENT
         if arguments.get("comparison", "abs_greater") not in COMPARISONS:
             raise ValueError(f"comparison must be one of {', '.join(COMPARISONS)}")
         if arguments.get("threshold") is None:
@@ -51,7 +53,7 @@ class ThresholdMonitor(Monitor):
 
     def __init__(self, coordinate: str, threshold: float, comparison: str = "abs_greater",
                  samples: int = 1, event: str | None = None) -> None:
-        super().__init__(event or THRESHOLD_REACHED)
+        super().__init__(event)
         self.coordinate, self.comparison = coordinate, comparison
         self.threshold, self.samples = threshold, samples
         self._count = 0
