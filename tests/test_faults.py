@@ -84,6 +84,14 @@ COMPONENTS = """<library>
       <clone id="pause" prototype="idle_duration"><member id="duration">0.1</member></clone>
     </member>
   </clone>
+  <clone id="drive_and_move" prototype="sequence_skill">
+    <member id="skills">
+      <clone id="on" prototype="set_output">
+        <member id="output">screwdriver_on</member>
+      </clone>
+      <clone id="move" prototype="up_5cm"/>
+    </member>
+  </clone>
   <clone id="lit_idle" prototype="idle_duration">
     <member id="duration">3</member>
     <member id="scripts"><clone id="lamp" prototype="lamp_script"/></member>
@@ -145,6 +153,7 @@ def assert_stopped_safely(s: Session, result: RunResult, cycle: int, event: str 
         "monitor", "script")
     assert "relative_lin_start" not in s.tree  # the temporary frame's script stopped
     assert robot.outputs()["lamp"] is False      # the lamp script's stop ran
+    assert robot.outputs()["screwdriver_on"] is False  # the descriptor's safe outputs
     again = s.run(next_skill, timeout=5)
     assert again.event == "succeeded", again.message
     assert not robot.faults
@@ -413,3 +422,48 @@ def _line() -> int:
     frame = inspect.currentframe()
     assert frame is not None and frame.f_back is not None
     return frame.f_back.f_lineno
+
+
+def test_a_fault_sets_the_descriptors_safe_outputs_a_normal_end_leaves_them(
+        session: Session) -> None:
+    # the screwdriver switched on by a skill stays on through the motion after it; a
+    # fault in that motion switches it off (robots/panda/robot.xml's safe_outputs)
+    robot: Any = session.robot
+    assert session.run("drive_and_move", timeout=5).event == "succeeded"
+    assert robot.outputs()["screwdriver_on"] is True  # a normal end: as the skills set it
+    robot.jump(3, 1.0, at_cycle=AT)
+    session.start("drive_and_move")
+    session.step(AT // 2)
+    assert robot.outputs()["screwdriver_on"] is True
+    result = session.resume(timeout=5)
+    assert result.event == "error", result.message
+    assert robot.outputs()["screwdriver_on"] is False
+    assert any("safe output 'screwdriver_on' set to false" in line
+               for line in session.runner.cycle.log)
+
+
+def test_stopping_a_run_sets_the_safe_outputs(session: Session) -> None:
+    robot: Any = session.robot
+    session.start("drive_and_move")
+    session.step(AT // 2)
+    assert robot.outputs()["screwdriver_on"] is True
+    session.stop()
+    assert robot.outputs()["screwdriver_on"] is False
+
+
+def test_a_safe_output_that_is_not_a_bool_is_refused_at_its_line(tmp_path: Path) -> None:
+    text = (wb.robot_descriptor("panda")).read_text().replace(
+        '<clone id="screwdriver_on" prototype="bool">false</clone>',
+        '<clone id="screwdriver_on" prototype="string">off</clone>')
+    path = tmp_path / "robot.xml"
+    path.write_text(text.replace('<member id="model">panda.xml</member>',
+                                 f'<member id="model">{wb.robot_descriptor("panda").parent}'
+                                 '/panda.xml</member>'))
+    lib = wb.load(path)
+    with pytest.raises(wb.WorkbenchError) as err:
+        wb.robot.RobotDescription.from_parameter(lib["robot"])
+    line = text.splitlines().index(next(x for x in text.splitlines()
+                                        if 'id="screwdriver_on"' in x)) + 1
+    assert str(err.value) == (f"{wb.dsl.reader.display_path(path)}:{line}: error: robot "
+                              "descriptor: safe output 'screwdriver_on' is 'off', not true or "
+                              "false")

@@ -17,6 +17,10 @@
     <member id="acceleration_limit">10, 10, 10, 15, 15, 15</member>
     <!-- the safety stop on the tared wrist force (N): the workbench's choice, not a datasheet value -->
     <member id="max_contact_force">150</member>
+    <!-- a fault or a stop switches the screwdriver off (screwdriving's output) -->
+    <member id="safe_outputs">
+      <clone id="screwdriver_on" prototype="bool">false</clone>
+    </member>
     <member id="sensor">
       <member id="site">ft_site</member>
       <member id="force">ft_force</member>

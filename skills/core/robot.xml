@@ -27,6 +27,11 @@
           <member id="description">Global safety limit (N) on the force the wrist sensor reads (tared at the run's start): a cycle reading more commands zero velocity and ends the run with force_limit_exceeded (undefined: no limit)</member>
         </meta>
       </type>
+      <type id="safe_outputs" prototype="dictionary">
+        <meta>
+          <member id="description">The safe state of the digital outputs: each member an output and the value it takes when a run ends on a fault (error, a safety stop) or is stopped, e.g. a tool's power switched off (outputs not named here, and every output on a normal end, stay as the skills set them)</member>
+        </meta>
+      </type>
       <type id="sensor" prototype="dictionary">
         <meta><member id="description">The wrist force/torque sensor: its site and MuJoCo sensor names</member></meta>
         <data>

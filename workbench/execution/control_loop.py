@@ -317,6 +317,8 @@ class ControlLoop:
             assert self._last_raised is not None
             self.cause = cause_of_event(self._last_raised, self.time)
             self.robot.command(self._zero)
+            if final == ERROR:  # a failed solve or a skill's error ended the run
+                self._safe_outputs(cycle)
             self.event = final
             self.done = True
 
@@ -373,8 +375,21 @@ class ControlLoop:
                     skill.stop(cycle)
                 except Exception as again:  # noqa: BLE001 - keep stopping the others
                     cycle.log.append(f"{self.time:.3f}: while stopping: {again}")
+        self._safe_outputs(cycle)
         self.event = cause.event
         self.done = True
+
+    def _safe_outputs(self, cycle: Cycle) -> None:
+        """The robot descriptor's ``safe_outputs`` set (a tool's power off), after the
+        skills stopped: the run ended on a fault or was stopped. Logged in the cycle."""
+        for name, value in self.spec.robot.safe_outputs:
+            try:
+                self.robot.set_output(name, value)
+            except Exception as err:  # noqa: BLE001 - set the others still
+                cycle.log.append(f"{self.time:.3f}: safe output '{name}' not set: {err}")
+                continue
+            cycle.log.append(f"{self.time:.3f}: safe output '{name}' set to "
+                             f"{str(value).lower()}")
 
     # ------------------------------------------------------------------ control
     def refresh(self) -> None:
@@ -393,6 +408,7 @@ class ControlLoop:
             self.stopped_in = self.root.active_path()
             self.root.stop(self.cycle)
             self.robot.command(self._zero)
+            self._safe_outputs(self.cycle)
             self.done = True
 
     def run(self, timeout: float = 30.0,

@@ -42,7 +42,8 @@ class RobotDescription:
     descriptor leaves it undefined (no bound), the ``sensor_*`` names None when
     it has no force/torque sensor. ``max_contact_force`` (N) is the global safety
     limit on the tared force at the sensor (None: none), ``max_contact_force_where``
-    the file:line that set it.
+    the file:line that set it. ``safe_outputs``: each digital output of the safe
+    state and its value, set when a run ends on a fault or is stopped.
     """
 
     name: str
@@ -66,6 +67,7 @@ class RobotDescription:
     where: str | None           # file:line of the robot parameter
     max_contact_force: float | None = None
     max_contact_force_where: str | None = None
+    safe_outputs: tuple[tuple[str, bool], ...] = ()
 
     @classmethod
     def from_parameter(cls, robot: Parameter) -> RobotDescription:
@@ -115,7 +117,22 @@ class RobotDescription:
             where=robot.where,
             max_contact_force=_positive(robot, "max_contact_force"),
             max_contact_force_where=_where(robot, "max_contact_force"),
+            safe_outputs=_safe_outputs(robot),
         )
+
+
+def _safe_outputs(robot: Parameter) -> tuple[tuple[str, bool], ...]:
+    """``safe_outputs`` as (output, value) pairs, in the descriptor's order."""
+    if "safe_outputs" not in robot:
+        return ()
+    out = []
+    for member in robot["safe_outputs"]:
+        value = member.value
+        if not isinstance(value, bool):
+            raise WorkbenchError(f"robot descriptor: safe output '{member.id}' is "
+                                 f"{value!r}, not true or false", member.where)
+        out.append((str(member.id), value))
+    return tuple(out)
 
 
 # ---------------------------------------------------------------- catalogue
