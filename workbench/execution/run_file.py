@@ -339,8 +339,8 @@ def _fields(table: Any, meta: dict[str, Any]) -> dict[str, Any]:
     trace.watches = [made(Watch, w) for w in meta["watches"]]
     robot = meta.get("robot")
     if robot is not None:
-        trace.robot = made(RobotDescription, {k: tuple(v) if isinstance(v, list) else v
-                                               for k, v in robot.items()})
+        # JSON gave lists for the tuples: the joint vectors, the safe outputs' pairs
+        trace.robot = made(RobotDescription, {k: _tuples(v) for k, v in robot.items()})
     if "window" in meta:  # the trace's window as the run kept it, and the cycles before it
         trace.window = meta["window"]
         trace.dropped = int(meta.get("dropped", 0))
@@ -411,3 +411,8 @@ def _recording(blob: bytes, meta: dict[str, Any]) -> Any:
         raise ValueError("the replay's times, poses and overlays differ in number")
     return Recording(model, tuple(info["taught"]), float(info["fps"]),
                      [float(t) for t in times], list(qpos), overlays)
+
+
+def _tuples(value: Any) -> Any:
+    """JSON's lists as tuples, nested ones too."""
+    return tuple(_tuples(v) for v in value) if isinstance(value, list) else value

@@ -49,18 +49,29 @@ def setup_of(library: Library, skill: Parameter, *, robot: str, scene: str, rate
     """The `RunSetup` of a run of `skill` now (call it while the run's overrides apply)."""
     from .. import CORE, ROBOTS, SKILLS
 
-    shipped = {SKILLS.resolve(), ROBOTS.resolve()}
-    core = CORE.resolve()
+    skills, robots, core = SKILLS.resolve(), ROBOTS.resolve(), CORE.resolve()
     own: list[str] = []
     library_part = "core"
+    # per file, not per definition: a library holds hundreds of definitions from a few
+    # dozen files, and resolving a path is a system call or more
+    kinds: dict[str, tuple[bool, bool]] = {}  # file → (shipped, a library skill file)
     for name in library.ids():
         node = library.definitions.get(name)
         where = getattr(node, "where", None) or ""
-        file = Path(where.rsplit(":", 1)[0]).resolve() if ":" in where else None
-        inside = file is not None and any(s in file.parents for s in shipped)
-        if not inside:
+        if ":" not in where:
             own.append(name)
-        elif file is not None and SKILLS.resolve() in file.parents and core not in file.parents:
+            continue
+        text = where.rsplit(":", 1)[0]
+        found = kinds.get(text)
+        if found is None:
+            file = Path(text).resolve()
+            in_skills = file.is_relative_to(skills) and file != skills
+            shipped = in_skills or (file.is_relative_to(robots) and file != robots)
+            found = kinds[text] = (shipped, in_skills and not (file.is_relative_to(core)
+                                                                and file != core))
+        if not found[0]:
+            own.append(name)
+        elif found[1]:
             library_part = "all"  # a library skill beside the core prototypes
     top = skill.path.split(".", 1)[0].split("[", 1)[0]
     if top not in own and top in library.ids():
