@@ -219,3 +219,22 @@ def test_a_three_line_clone_of_each_family_runs(tmp_path: Path, skill: str,
     result = Session(wb.load(path, library=True, robot="panda"),
                      scene="tabletop").run(skill, timeout=10)
     assert result.event == event, result.message
+
+
+def test_a_long_log_keeps_its_last_lines_in_memory_and_every_row_in_its_file(
+        lib: wb.Library, tmp_path: Path) -> None:
+    from workbench.coordination.cycle import LOG_WINDOW
+
+    out = tmp_path / "long.csv"
+    lib["log"].clone("log_every_cycle", tool="grip_point", file=str(out), period=0.0)
+    s = Session(lib, scene="tabletop", rate=1000)
+    s.run("log_every_cycle", timeout=LOG_WINDOW / 1000 + 1.5)
+    cycles = s.runner.cycles  # type: ignore[union-attr]
+    assert cycles > LOG_WINDOW + 1000
+    assert len(out.read_text().splitlines()) == cycles + 1  # the header, a row a cycle
+    log = s.runner.cycle.log  # type: ignore[union-attr]
+    assert len(log) == LOG_WINDOW
+    assert log[-1].startswith(f"{(cycles - 1) / 1000:.3f}: log_every_cycle")
+    script = s.runner.root.scripts[0]  # type: ignore[union-attr]
+    assert len(script.rows) == LOG_WINDOW and script.rows[-1][0] == pytest.approx(
+        (cycles - 1) / 1000)

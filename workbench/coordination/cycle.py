@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+LOG_WINDOW = 10_000
+"""How many lines of a run's log are kept (the last ones): a long run does not grow."""
 
 if TYPE_CHECKING:
     from ..kinematics import FrameTree
@@ -27,7 +31,8 @@ class Cycle:
     tree: FrameTree
     robot: RobotInterface
     tare: np.ndarray = field(default_factory=lambda: np.zeros(6))
-    log: list[str] = field(default_factory=list)
+    log: deque[str] = field(default_factory=lambda: deque(maxlen=LOG_WINDOW))
+    """The run's log lines (faults, log scripts), the last `LOG_WINDOW` of them."""
 
     @property
     def wrench(self) -> np.ndarray:

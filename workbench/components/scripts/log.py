@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from collections import deque
 from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 
+from ...coordination.cycle import LOG_WINDOW
 from ...errors import WorkbenchError
 from ...instantiate import natives, output_path
 from ...kinematics.loop import WRENCH_COMPONENTS
@@ -26,7 +28,7 @@ class LogScript(Script):
     frame, ``force`` or ``torque`` for a magnitude): one line
     ``time: skill path: name=value ...`` in the run's log (``session.runner.cycle.log``)
     and, with `file`, one CSV row (``time`` then the values; the file is rewritten
-    when the skill starts)."""
+    when the skill starts). `rows` holds the last `LOG_WINDOW` rows (the file all)."""
 
     @classmethod
     def specify(cls, param: Parameter, skill: SkillScope) -> dict[str, Any]:
@@ -52,12 +54,12 @@ class LogScript(Script):
 
     def __init__(self, values: list[str], period: float = 0.1, file: str | None = None) -> None:
         self.values, self.period, self.file = values, period, file
-        self.rows: list[list[float]] = []
+        self.rows: deque[list[float]] = deque(maxlen=LOG_WINDOW)
         self._next = 0.0
         self._out: IO[str] | None = None
 
     def start(self, cycle: Cycle) -> None:
-        self.rows = []
+        self.rows.clear()
         self._next = cycle.time
         if self.file:
             try:
