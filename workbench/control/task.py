@@ -187,6 +187,9 @@ class Task(mink.Task):
                        for rows, controller in self._groups if isinstance(rows, slice)]
         self._scattered = [(rows, controller) for rows, controller in self._groups
                            if not isinstance(rows, slice)]
+        joined = _joined(self._groups, k)
+        if joined is not None:  # controllers of one class as one call over all the rows
+            self._calls, self._scattered = [(joined, self.error, self.velocity)], []
         self._errors: dict[str, float] | None = dict.fromkeys(coordinates, 0.0)
         self.dt = 0.0
         self._nv = nv
@@ -280,6 +283,18 @@ class Task(mink.Task):
 
     def __repr__(self) -> str:
         return f"Task({self.name!r}, coordinates={list(self.coordinates)})"
+
+
+def _joined(groups: Sequence[tuple[slice | np.ndarray, Controller]], k: int
+            ) -> Callable[[np.ndarray, float, np.ndarray], None] | None:
+    """`Controller.joined` of a task's controllers when there are several, all of one
+    class; else None."""
+    if len(groups) < 2:
+        return None
+    kind = type(groups[0][1])
+    if any(type(controller) is not kind for _rows, controller in groups):
+        return None
+    return kind.joined(groups, k)
 
 
 def update_tasks(tasks: Iterable[Task], dt: float,

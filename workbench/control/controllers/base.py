@@ -25,7 +25,7 @@ controller from its parameter alone.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -110,6 +110,15 @@ class Controller:
     def velocity(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
         """Write the desired velocities of the bound coordinates into `out`."""
         raise NotImplementedError
+
+    @classmethod
+    def joined(cls, groups: Sequence[tuple[slice | np.ndarray, Controller]], size: int
+               ) -> Callable[[np.ndarray, float, np.ndarray], None] | None:
+        """One ``velocity(error, dt, out)`` over all `size` rows of a task for several
+        controllers of this class (each with its task rows, together covering every row
+        once) that gives each row what its own controller would, or None (then each
+        controller is called on its rows). A task asks once, when it is built."""
+        return None
 
 
 class BadValue(ValueError):

@@ -8,6 +8,7 @@ first-order: ``e(t) = e0 exp(-gain t)`` while unsaturated (sampled at dt:
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -46,5 +47,53 @@ class PositionController(Controller):
         np.maximum(out, operands[2], out=out)
         np.minimum(out, operands[3], out=out)
 
+    @classmethod
+    def joined(cls, groups: Sequence[tuple[slice | np.ndarray, Controller]], size: int
+               ) -> Callable[[np.ndarray, float, np.ndarray], None] | None:
+        # a task's position and orientation controllers in one call: the same product
+        # and bounds per row, three ufuncs over all rows instead of three per controller
+        if cls is not PositionController or any("velocity" in vars(c) for _, c in groups):
+            return None  # a subclass or a replaced method: its own calls
+        covered = np.zeros(size, dtype=int)
+        for rows, _controller in groups:
+            covered[rows] += 1
+        if not np.all(covered == 1):
+            return None
+        return _Joined(groups, size)
+
     def __repr__(self) -> str:
         return f"PositionController(gain={self.gain}, max_velocity={self.max_velocity})"
+
+
+class _Joined:
+    """Position controllers of one task as one `velocity` over all its rows.
+
+    Each row's gain and bounds are its controller's, read again when a controller's
+    `gain` or `max_velocity` changes (as `PositionController.velocity` does)."""
+
+    __slots__ = ("_gain", "_high", "_low", "_seen")
+
+    def __init__(self, groups: Sequence[tuple[slice | np.ndarray, Controller]],
+                 size: int) -> None:
+        self._gain, self._low, self._high = np.empty(size), np.empty(size), np.empty(size)
+        self._seen: list[tuple[Any, Any, Any, slice | np.ndarray]] = [
+            (controller, None, None, rows) for rows, controller in groups]
+
+    def __call__(self, error: np.ndarray, dt: float, out: np.ndarray) -> None:
+        for controller, gain, bound, _rows in self._seen:
+            if controller.gain != gain or controller.max_velocity != bound:
+                self._refresh()
+                break
+        np.multiply(error, self._gain, out=out)
+        np.maximum(out, self._low, out=out)
+        np.minimum(out, self._high, out=out)
+
+    def _refresh(self) -> None:
+        seen = []
+        for controller, _gain, _bound, rows in self._seen:
+            gain, bound = controller.gain, controller.max_velocity
+            self._gain[rows] = gain  # as np.full(n, gain): the float, unchanged
+            self._low[rows] = -bound
+            self._high[rows] = bound
+            seen.append((controller, gain, bound, rows))
+        self._seen = seen
