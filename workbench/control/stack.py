@@ -153,13 +153,20 @@ class Stack:
         # and to the lower one (twice) over a dt²/2, later speeds: one reduction tells
         # whether a cycle is usual, and every operation after it has operands of one shape
         # (a broadcast operand or a scalar costs a ufunc call up to twice as much)
-        self._checks = np.zeros((5, n))
+        # rows 0-1: how far the commanded position is inside the limits' braking margins
+        # (see `_constants`), row 2 the gap above, rows 3-6 the distances: one buffer, so
+        # that the far test (rows 0-2) and the usual one (rows 2-6) reduce one slice each
+        rows = np.zeros((7, n))
+        self._far = rows[:3]
+        self._inside = rows[:2]
+        self._checks = rows[2:]
         self._gap = self._checks[0]
         self._distance = self._checks[1:]
         self._rows = (self._distance[:2], self._distance[2:])
         self._ones = np.ones((4, n))
         self._cached: tuple[Any, ...] = (None,) * 5  # what the constants are for
         self._constants_now: tuple[np.ndarray, ...] = ()
+        self._far_constants: tuple[np.ndarray, ...] = ()
         self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
         self._period: tuple[float, np.ndarray] = (0.0, np.zeros(n))
         self._names: list[tuple[str, ...]] = []
@@ -227,10 +234,22 @@ class Stack:
         gap = self._gap
         x = self._distance  # rows: distances to the upper, upper, lower, lower limit / (a dt²/2)
         x_up, x_lo = self._rows
+        bounds = self._bounds
         if c is not None:
             np.subtract(c, q, out=gap)
             np.abs(gap, out=gap)
             np.subtract(resync, gap, out=gap)  # < 0 exactly where |c - q| > _RESYNC
+            near_upper, near_lower, far_lo, far_hi = self._far_constants
+            inside = self._inside
+            np.subtract(near_upper, c, out=inside[0])
+            np.subtract(c, near_lower, out=inside[1])
+            if _smallest(self._far, None) >= 0.0:  # NaN: not far
+                # every joint beyond its braking margin: the braking rows below are
+                # exactly the velocity limit's (see `_constants`), so only the step bound
+                np.add(self.previous, step_pm, out=bounds)
+                np.maximum(bounds, far_lo, out=bounds)
+                np.minimum(bounds, far_hi, out=bounds)
+                return
             # (upper - c, lower - c) / (a dt²/2, -a dt²/2): (upper - c, c - lower) / (a dt²/2)
             # exactly (a negated difference and quotient are exact), >= 0 within the limits
             np.subtract(limits, c, out=x)
@@ -254,7 +273,6 @@ class Stack:
         np.maximum(x, limit, out=x)  # rows: -hi, -hi (max(-v, -x) is -min(v, x)), lo, lo
         np.negative(x_up, out=x_up)
         # no velocity step larger than a·dt, within the position bounds
-        bounds = self._bounds
         np.add(self.previous, step_pm, out=bounds)
         np.maximum(bounds, x_lo, out=bounds)
         np.minimum(bounds, x_up, out=bounds)
@@ -276,6 +294,26 @@ class Stack:
         self._cached = (dt, a, v, self.upper, self.lower)
         self._constants_now = (step, step_pm, minus, half_pm, limit, limits,
                                np.full(len(v), _RESYNC))
+        # The braking margin: at a distance d (to either limit) the braking row is
+        # g(d) = -a dt (sqrt(d / (a dt²/2) + 1) - 1) by the operations of `_braking_bounds`,
+        # each rounded monotonically, so g never increases with d; where g(d0) <= -v,
+        # max(g(d), -v) is -v, bit for bit, at every d >= d0. d0 is the exact solution
+        # of g = -v and a little more, checked with those very operations (a joint where
+        # the check fails, or a zero limit, has no margin: it never takes the far path).
+        # The far test c <= upper - D, c >= lower + D adds to d0 a margin far above the
+        # rounding of those differences, so that it holds only where fl(upper - c) >= d0
+        # and fl(c - lower) >= d0.
+        with np.errstate(all="ignore"):
+            exact = half * ((v / step + 1.0) ** 2 - 1.0)
+            d0 = exact * (1.0 + 1e-7)
+            g = np.multiply(np.sqrt(d0 / half + 1.0) - 1.0, -step)
+            good = (g <= -v) & np.isfinite(d0) & (v > 0.0) & (step > 0.0)
+            margin = d0 * (1.0 + 1e-9) + 1e-9 * (1.0 + np.abs(self.upper) + np.abs(self.lower))
+            margin = np.where(good & np.isfinite(margin), margin, np.inf)
+            near_upper = self.upper - margin  # -inf where no margin: never far
+            near_lower = self.lower + margin
+        self._far_constants = (near_upper, near_lower, limit[2:].copy(),
+                               np.negative(limit[:2]))
 
     def _braking_bounds_outside(self, q: np.ndarray, step: np.ndarray, dt: float) -> None:
         """`_braking_bounds` at the commanded position `q`, past a limit."""
