@@ -377,8 +377,10 @@ class FrameTree:
         ``W`` is valid until the next Jacobian the tree computes (with a fixed base, a
         view of its buffer); the rotation and translation are new on every call.
         """
-        rb, pb = self._world(base)
-        rt, pt = self._world(tip)
+        # `world_of` of each, inline (a model frame: its own arrays)
+        rb, pb = ((base.rotation, base.translation) if base.anchor is None
+                  else self._world(base))
+        rt, pt = (tip.rotation, tip.translation) if tip.anchor is None else self._world(tip)
         offset = pt - pb
         if base.fixed:
             world = self._jacobian(tip, pt)

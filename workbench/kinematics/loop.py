@@ -153,7 +153,8 @@ class KinematicLoop:
         """Names of the feature coordinates, in the order of `evaluate`'s values."""
         self._parts: list[tuple[Chain, slice, object]] = []
         self._token: int | None = None  # attached: the tree's index of its evaluations
-        self._single: tuple[PoseChain, object, object] | None = None  # one pose chain
+        # one pose chain: it, its frames, the sizes of chi and d(chi)/dq
+        self._single: tuple[PoseChain, Frame, Frame, int, tuple[int, int]] | None = None
         self._wrench_chain = next((c for c in reversed(self.feature_chains)
                                    if c.is_feature and isinstance(c, PoseChain)), None)
         self._wrench_rows = np.empty((3, 3))  # `wrench`'s operand, filled in place
@@ -183,7 +184,8 @@ class KinematicLoop:
         self._single = None
         if len(self._parts) == 1 and isinstance(self._parts[0][0], PoseChain):
             chain, _rows, (base, tip) = self._parts[0]  # type: ignore[misc]
-            self._single = (chain, base, tip)
+            n = len(self.coordinates)
+            self._single = (chain, base, tip, n, (n, tree.n_joints))
         return self
 
     def _key(self) -> tuple[object, ...]:
@@ -234,16 +236,22 @@ class KinematicLoop:
         state = memo.get(self._token)  # type: ignore[arg-type]
         if state is not None:
             return state  # type: ignore[return-value]
-        n = len(self.coordinates)
-        values = np.empty(n)
-        jacobian = np.empty((n, tree.n_joints))
         single = self._single
         if single is not None:  # one pose chain: no slicing, no dispatch
-            chain, base, tip = single
+            chain, base, tip, n, shape = single
+            values = np.empty(n)
+            jacobian = np.empty(shape)
             base_t, world, rotation, translation = tree.relative_world_jacobian_and_pose(
                 base, tip)
             chain.evaluate_world(rotation, translation, base_t, world, values, jacobian)
-            return self._keep(memo, values, jacobian)
+            values.setflags(write=False)  # `_keep`, inline (attached: a token)
+            jacobian.setflags(write=False)
+            state = memo[self._token] = LoopState(values,  # type: ignore[index]
+                                                  self.coordinates, jacobian)
+            return state
+        n = len(self.coordinates)
+        values = np.empty(n)
+        jacobian = np.empty((n, tree.n_joints))
         for chain, rows, frames in self._parts:
             if isinstance(chain, PoseChain):
                 base, tip = frames  # type: ignore[misc]

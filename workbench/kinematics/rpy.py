@@ -36,11 +36,15 @@ DAMPING = 1e-2
 """Damping of the rpy rate map exactly at pitch = +-90 deg."""
 
 _WORLD = pin.ReferenceFrame.WORLD
+# pinocchio's functions, looked up once (called every cycle)
+_matrix_to_rpy = pin.rpy.matrixToRpy
+_rpy_jacobian_inverse = pin.rpy.computeRpyJacobianInverse
+_cos = math.cos
 
 
 def rpy_of(rotation: np.ndarray) -> np.ndarray:
     """Roll, pitch, yaw of a 3x3 rotation matrix (never NaN)."""
-    return pin.rpy.matrixToRpy(rotation)
+    return _matrix_to_rpy(rotation)
 
 
 def rpy_rate_map(rpy: np.ndarray) -> np.ndarray:
@@ -49,9 +53,9 @@ def rpy_rate_map(rpy: np.ndarray) -> np.ndarray:
     Exact inverse of pinocchio's WORLD rpy Jacobian away from pitch = +-90 deg,
     damped least squares within ``COS_PITCH_DAMPED`` of it (finite everywhere).
     """
-    cos_pitch = abs(math.cos(rpy[1]))
+    cos_pitch = abs(_cos(rpy[1]))
     if cos_pitch >= COS_PITCH_DAMPED:
-        return pin.rpy.computeRpyJacobianInverse(rpy, _WORLD)
+        return _rpy_jacobian_inverse(rpy, _WORLD)
     e = pin.rpy.computeRpyJacobian(rpy, _WORLD)
     ratio = cos_pitch / COS_PITCH_DAMPED
     damping_sq = DAMPING * DAMPING * (1.0 - ratio * ratio)
