@@ -117,7 +117,8 @@ class PoseChain(Chain):
         """
         rpy = rpy_of(rotation)
         values[3:] = rpy
-        np.dot(rpy_rate_map(rpy), twist_jacobian[3:], out=jacobian[3:])  # no temporary
+        # ndarray.dot: np.dot's product without its __array_function__ dispatch (~0.15 us)
+        rpy_rate_map(rpy).dot(twist_jacobian[3:], out=jacobian[3:])  # no temporary
         self._position(translation, twist_jacobian[:3], values, jacobian)
 
     def evaluate_world(self, rotation: np.ndarray, translation: np.ndarray,
@@ -129,7 +130,7 @@ class PoseChain(Chain):
         `jacobian` where it can (no reshape, no copy): the same products."""
         rpy = rpy_of(rotation)
         values[3:] = rpy
-        np.dot(rpy_rate_map(rpy), np.dot(base_t, world_jacobian[3:]), out=jacobian[3:])
+        rpy_rate_map(rpy).dot(base_t.dot(world_jacobian[3:]), out=jacobian[3:])
         self._position_world(translation, base_t, world_jacobian[:3], values, jacobian)
 
     def _position(self, p: np.ndarray, twist_jacobian: np.ndarray,
@@ -141,7 +142,7 @@ class PoseChain(Chain):
                         world_jacobian: np.ndarray, values: np.ndarray,
                         jacobian: np.ndarray) -> None:
         """`_position` with ``twist_jacobian = base_t @ world_jacobian``."""
-        self._position(p, np.dot(base_t, world_jacobian), values, jacobian)
+        self._position(p, base_t.dot(world_jacobian), values, jacobian)
 
 
 class CartesianChain(PoseChain):
@@ -160,15 +161,15 @@ class CartesianChain(PoseChain):
         # PoseChain's with `_position_world` inline (the loop's every cycle)
         rpy = rpy_of(rotation)
         values[3:] = rpy
-        np.dot(rpy_rate_map(rpy), np.dot(base_t, world_jacobian[3:]), out=jacobian[3:])
+        rpy_rate_map(rpy).dot(base_t.dot(world_jacobian[3:]), out=jacobian[3:])
         values[:3] = translation
-        np.dot(base_t, world_jacobian[:3], out=jacobian[:3])
+        base_t.dot(world_jacobian[:3], out=jacobian[:3])
 
     def _position_world(self, p: np.ndarray, base_t: np.ndarray,
                         world_jacobian: np.ndarray, values: np.ndarray,
                         jacobian: np.ndarray) -> None:
         values[:3] = p
-        np.dot(base_t, world_jacobian, out=jacobian[:3])
+        base_t.dot(world_jacobian, out=jacobian[:3])
 
 
 class CylindricalChain(PoseChain):
@@ -189,7 +190,7 @@ class CylindricalChain(PoseChain):
         d = np.array([[x * inv_rho, y * inv_rho, 0.0],
                       [-y * inv_rho_sq, x * inv_rho_sq, 0.0],
                       [0.0, 0.0, 1.0]])
-        jacobian[:3] = np.dot(d, twist_jacobian)
+        jacobian[:3] = d.dot(twist_jacobian)
 
 
 class SphericalChain(PoseChain):
@@ -216,7 +217,7 @@ class SphericalChain(PoseChain):
         d = np.array([[x * inv_r, y * inv_r, z * inv_r],
                       [-y * inv_rho_sq, x * inv_rho_sq, 0.0],
                       [-x * k, -y * k, rho * inv_r_sq]])
-        jacobian[:3] = np.dot(d, twist_jacobian)
+        jacobian[:3] = d.dot(twist_jacobian)
 
 
 class JointChain(Chain):

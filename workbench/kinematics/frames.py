@@ -389,9 +389,9 @@ class FrameTree:
             world = self._jacobian(tip, pt) - jb
             # less the velocity of the base-fixed point at the tip, v_b + omega_b x offset:
             # omega_b x offset = -[offset]x omega_b (np.cross costs ~25 us here)
-            world[:3] += np.dot(pin.skew(offset), jb[3:])
-        rbt = rb.T
-        return rbt, world, np.dot(rbt, rt), np.dot(rbt, offset)
+            world[:3] += pin.skew(offset).dot(jb[3:])
+        rbt = rb.T  # ndarray.dot: np.dot's product without its dispatch (~0.15 us a call)
+        return rbt, world, rbt.dot(rt), rbt.dot(offset)
 
     def _frame(self, name: str) -> Frame:
         try:
@@ -404,7 +404,7 @@ class FrameTree:
 def _compose(r1: np.ndarray, p1: np.ndarray, r2: np.ndarray, p2: np.ndarray
              ) -> tuple[np.ndarray, np.ndarray]:
     """``(r1, p1) * (r2, p2)`` as rotation and translation."""
-    return np.dot(r1, r2), p1 + np.dot(r1, p2)
+    return r1.dot(r2), p1 + r1.dot(p2)
 
 
 def _suggest(name: object, known: Sequence[str | None]) -> str:

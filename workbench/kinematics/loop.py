@@ -314,9 +314,9 @@ class KinematicLoop:
         # gives force, torque about the sensor and the sensor's offset, in target axes
         # (the torque about the tool adds offset x force)
         rows = self._wrench_rows
-        np.dot(reading.reshape(2, 3), sensor_rotation.T, out=rows[:2])
+        reading.reshape(2, 3).dot(sensor_rotation.T, out=rows[:2])
         np.subtract(sensor_origin, origin, out=rows[2])
-        (fx, fy, fz), (tx, ty, tz), (px, py, pz) = np.dot(rows, rotation).tolist()
+        (fx, fy, fz), (tx, ty, tz), (px, py, pz) = rows.dot(rotation).tolist()
         return np.array((fx, fy, fz, tx + (py * fz - pz * fy), ty + (pz * fx - px * fz),
                          tz + (px * fy - py * fx)))
 
