@@ -150,6 +150,8 @@ class Task(mink.Task):
         super().__init__(cost=np.ones(k), gain=1.0)
         known = tuple(loop.coordinates)
         self.index = contiguous([known.index(c) for c in coordinates])
+        # the task takes every row of the loop in its order: `update` reads them as they are
+        self._whole = isinstance(self.index, slice) and self.index == slice(0, len(known))
         self.desired = np.zeros(k)
         self.set_desired(desired)
         self._groups: list[tuple[slice | np.ndarray, Controller]] = []
@@ -163,6 +165,7 @@ class Task(mink.Task):
         self._force_components = np.array(
             [wrench_component(coordinates[i]) for i in self._force_rows], dtype=int)
         self.needs_wrench = bool(force_rows)
+        self._forced = bool(force_rows)  # `update`'s own (needs_wrench is public)
         self._positions = len(force_rows) < k  # rows not force controlled: desired - actual
         self._angles = contiguous([i for i, c in enumerate(coordinates)
                                    if c.rsplit(".", 1)[-1] in ANGLES
@@ -225,8 +228,12 @@ class Task(mink.Task):
         """
         index = self.index
         error = self.error
+        if self._whole:  # all the loop's rows, in order: no views to make
+            values, jacobian = state.values, state.jacobian
+        else:
+            values, jacobian = state.values[index], state.jacobian[index]
         if self._positions:  # (force rows: their force error, below, replaces it)
-            np.subtract(self.desired, state.values[index], out=error)
+            np.subtract(self.desired, values, out=error)
         wrapped = self._wrapped
         if wrapped is not None:  # wrap(), in place: the same operations
             np.add(wrapped, self._pi, out=wrapped)
@@ -234,7 +241,7 @@ class Task(mink.Task):
             np.subtract(wrapped, self._pi, out=wrapped)
         elif self._angles.size:
             error[self._angles] = wrap(error[self._angles])
-        if self._force_rows.size:
+        if self._forced:
             if wrench is None:
                 raise WorkbenchError(f"task '{self.name}' is force controlled and needs the "
                                      "wrench at the feature frame", self.where)
@@ -251,7 +258,7 @@ class Task(mink.Task):
             out = velocity[rows]
             controller.velocity(error[rows], dt, out)
             velocity[rows] = out
-        self.jacobian = state.jacobian[index]
+        self.jacobian = jacobian
         self.dt = dt
         self._errors = None  # made from `error` when read
 
@@ -261,8 +268,9 @@ class Task(mink.Task):
         when first read after it (a stack driven without monitors never reads it)."""
         errors = self._errors
         if errors is None:
-            errors = self._errors = dict(zip(self.coordinates, self.error.tolist(),
-                                             strict=True))
+            # one error per coordinate by construction: zip's strict check (0.15 us) spared
+            errors = self._errors = dict(zip(self.coordinates,  # noqa: B905
+                                             self.error.tolist()))
         return errors
 
     # -- mink.Task ---------------------------------------------------------------
