@@ -25,6 +25,7 @@ import math
 import signal
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
@@ -162,11 +163,20 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 
 def _perturb(items: list[str]) -> dict[str, tuple[float, float, float]]:
+    return body_vectors(items, "--perturb", "BODY=dx,dy,dz (metres)",
+                        lambda v: abs(v) <= 1.0, "displacements must be finite and at most 1 m",
+                        "displaced")
+
+
+def body_vectors(items: list[str], option: str, shape: str, valid: Callable[[float], bool],
+                 invalid: str, twice: str = "given") -> dict[str, tuple[float, float, float]]:
+    """``BODY=x,y,z`` options by body: three finite numbers each that `valid` accepts
+    (else `invalid` is said), a body once (else it "is `twice` twice")."""
     out: dict[str, tuple[float, float, float]] = {}
     for item in items:
         body, eq, rest = item.partition("=")
         body = body.strip()
-        expected = f"--perturb {item}: expected BODY=dx,dy,dz (metres)"
+        expected = f"{option} {item}: expected {shape}"
         if not eq or not body:
             raise WorkbenchError(expected)
         texts = rest.split(",")
@@ -178,26 +188,21 @@ def _perturb(items: list[str]) -> dict[str, tuple[float, float, float]]:
                 values.append(float(text))
             except ValueError:
                 raise WorkbenchError(f"{expected}: '{text.strip()}' is not a number") from None
-        if not all(math.isfinite(v) and abs(v) <= 1.0 for v in values):
-            raise WorkbenchError(f"--perturb {item}: displacements must be finite and at "
-                                 "most 1 m")
+        if not all(math.isfinite(v) and valid(v) for v in values):
+            raise WorkbenchError(f"{option} {item}: {invalid}")
         if body in out:
-            raise WorkbenchError(f"--perturb {item}: body '{body}' is displaced twice")
+            raise WorkbenchError(f"{option} {item}: body '{body}' is {twice} twice")
         out[body] = (values[0], values[1], values[2])
     return out
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from .sim.scene import bodies, list_scenes
+    from .sim.scene import check_bodies, list_scenes
 
     if args.scene not in list_scenes():
         raise WorkbenchError(f"unknown scene '{args.scene}' (known: {', '.join(list_scenes())})")
     perturb = _perturb(args.perturb)
-    known = bodies(args.scene)
-    for body in perturb:
-        if body not in known:
-            raise WorkbenchError(f"--perturb: scene '{args.scene}' has no body '{body}' "
-                                 f"(bodies: {', '.join(known)})")
+    check_bodies(args.scene, perturb, "--perturb")
     if not (math.isfinite(args.timeout) and args.timeout > 0):
         raise WorkbenchError(f"--timeout {args.timeout:g}: must be a positive number of seconds")
     if not 100 <= args.rate <= 1000:
@@ -205,8 +210,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     _one_file(args.file)
     lib = _library([args.file], args.robot, args.library)
     view = _skill(lib, args.file, args.skill, runnable=True)
-    html = _file_target(args.html, "--html")
-    _file_target(args.save, "--save")  # a bad target is said before the run, not after it
+    html = file_target(args.html, "--html")
+    file_target(args.save, "--save")  # a bad target is said before the run, not after it
     from .session import Session
 
     viewer = None
@@ -238,9 +243,9 @@ def cmd_run(args: argparse.Namespace) -> int:
             viewer.close()
 
 
-def _file_target(path: str | None, flag: str) -> Path | None:
-    """The file `flag` (--html, --save, sweep's -o) names, checked before the run (a
-    write error afterwards still exits 2)."""
+def file_target(path: str | None, flag: str) -> Path | None:
+    """The file `flag` (--html, --save, sweep's and plot's -o) names, checked before
+    the work (a write error afterwards still exits 2)."""
     if path is None:
         return None
     out = Path(path)
@@ -406,7 +411,7 @@ def _cmd_diff(args: argparse.Namespace) -> int:
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from .cli_sweep import cmd_sweep
     _one_file(args.file)
-    _file_target(args.output, "-o")
+    file_target(args.output, "-o")
     view = _skill(_library([args.file], args.robot, args.library), args.file, args.skill,
                   runnable=True)
     return cmd_sweep(args, view)

@@ -36,12 +36,11 @@ def cmd_plot(args: argparse.Namespace) -> int:
     matplotlib.use("Agg")  # a file, never a window
     import matplotlib.pyplot as plt
 
+    from .cli import file_target
+
     run = _load(args.run)
-    out = Path(args.output) if args.output else Path(args.run).with_suffix(".png")
-    if out.is_dir():
-        raise WorkbenchError(f"-o {out}: is a folder; name the PNG to write")
-    if not out.parent.is_dir():
-        raise WorkbenchError(f"-o {out}: folder {out.parent} does not exist")
+    out = file_target(args.output or str(Path(args.run).with_suffix(".png")), "-o")
+    assert out is not None
     if not len(run.trace):
         raise WorkbenchError(f"{args.run}: the run has no cycle to plot (it never started)")
     fig = run.plot()

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -27,25 +26,10 @@ from .model import Parameter
 
 
 def _sigmas(items: list[str]) -> dict[str, tuple[float, float, float]]:
-    out: dict[str, tuple[float, float, float]] = {}
-    for item in items:
-        body, eq, rest = item.partition("=")
-        body = body.strip()
-        expected = f"--perturb-sigma {item}: expected BODY=sx,sy,sz (standard deviations, m)"
-        texts = rest.split(",")
-        if not eq or not body or len(texts) != 3:
-            raise WorkbenchError(expected)
-        try:
-            values = [float(t) for t in texts]
-        except ValueError:
-            raise WorkbenchError(f"{expected}: '{rest}' are not three numbers") from None
-        if not all(math.isfinite(v) and 0 <= v <= 0.1 for v in values):
-            raise WorkbenchError(f"--perturb-sigma {item}: standard deviations must be "
-                                 "0-0.1 m")
-        if body in out:
-            raise WorkbenchError(f"--perturb-sigma {item}: body '{body}' is given twice")
-        out[body] = (values[0], values[1], values[2])
-    return out
+    from .cli import body_vectors
+
+    return body_vectors(items, "--perturb-sigma", "BODY=sx,sy,sz (standard deviations, m)",
+                        lambda v: 0 <= v <= 0.1, "standard deviations must be 0-0.1 m")
 
 
 def _value(text: str) -> Any:

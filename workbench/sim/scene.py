@@ -44,7 +44,9 @@ targets too, ctrl zero), workpieces at their start poses. Use
 
 from __future__ import annotations
 
+import difflib
 import warnings
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -170,6 +172,19 @@ def tool_frames(scene: str) -> list[str]:
 def bodies(scene: str) -> list[str]:
     """Workpiece bodies of `scene`, DESIGN §9's names (what ``--perturb`` moves)."""
     return list(_scene_info(scene).bodies)
+
+
+def check_bodies(scene: str, names: Iterable[str], option: str,
+                 where: str | None = None) -> None:
+    """Refuse a body `scene` does not have (of a perturbation given as `option`), with
+    the closest name and the scene's bodies."""
+    known = bodies(scene)
+    for body in names:
+        if body not in known:
+            near = difflib.get_close_matches(str(body), known, n=1)
+            hint = f"did you mean '{near[0]}'? " if near else ""
+            raise WorkbenchError(f"{option}: scene '{scene}' has no body '{body}' ({hint}"
+                                 f"bodies: {', '.join(known)})", where)
 
 
 # ---------------------------------------------------------------- composition

@@ -189,20 +189,13 @@ def _path(lib: Library, view: Parameter, key: str, where: str | None) -> str:
 
 
 def _check_perturb(scene: str, perturb: dict[str, Any], where: str | None) -> None:
-    from ..sim.scene import bodies, list_scenes
+    from ..sim.scene import check_bodies, list_scenes
 
     if scene not in list_scenes():
         raise WorkbenchError(f"unknown scene '{scene}' (scenes: {', '.join(list_scenes())})",
                              where)
-    known = bodies(scene)
+    check_bodies(scene, perturb, "perturb", where)
     for body, spec in perturb.items():
-        if body not in known:
-            import difflib
-
-            near = difflib.get_close_matches(str(body), known, n=1)
-            hint = f" (did you mean '{near[0]}'?)" if near else ""
-            raise WorkbenchError(f"perturb: scene '{scene}' has no body '{body}'{hint}; "
-                                 f"bodies: {', '.join(known)}", where)
         try:
             check_sigma(body, spec)
         except WorkbenchError as err:
