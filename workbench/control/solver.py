@@ -73,10 +73,11 @@ _MARGIN = 1e-9  # sequential levels: a bound active above stays feasible below
 _SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals of ~1e-7
 
 
-def _finite(a: np.ndarray) -> bool:
-    """Whether every entry is finite: their sum is, unless one is not (or it overflows,
-    which the exact check then settles), at half the cost of the exact check."""
-    return math.isfinite(np.add.reduce(a, None)) or bool(np.isfinite(a).all())
+def _finite_vector(a: np.ndarray) -> bool:
+    """Whether every entry of a short vector (q̇) is finite: the sum of its Python floats
+    is, unless one is not (or it overflows, which the exact check then settles), at a
+    third the cost of numpy's sum."""
+    return math.isfinite(sum(a.tolist())) or bool(np.isfinite(a).all())
 
 
 @dataclass(slots=True)
@@ -120,6 +121,7 @@ class PrioritySolver:
         """With bounds: the rows' lower ends, stacked as `stacked` (else None)."""
         self._batch = np.zeros((0, 0, n))
         self._model: daqp.Model | None = None
+        self._work: tuple[np.ndarray, ...] = ()
 
     def _prepare(self, rows: tuple[int, ...]) -> None:
         if rows == self._structure:
@@ -129,6 +131,14 @@ class PrioritySolver:
         self._break_points = points.astype(np.int32)
         self._sense = np.zeros(int(points[-1]), dtype=np.int32)
         self._model = None  # set up by the first solve of this structure
+        # DAQP's data in one buffer, filled in place each cycle (DAQP copies what it is
+        # given): the stacked rows A, then blower and bupper (the bounds, then the rows'
+        # ends), so that one sum tells whether all of it is finite
+        n, m = self.n, int(points[-1]) - self.n
+        flat = np.zeros(m * n + 2 * (n + m))
+        ends = flat[m * n:].reshape(2, n + m)
+        self._work = (flat, flat[:m * n].reshape(m, n), ends[0], ends[1], ends[:, :n],
+                      ends[:, n:], ends[0, n:], ends[1, n:])
 
     def solve(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
               lower: np.ndarray, upper: np.ndarray, names: Sequence[tuple[str, ...]] = (),
@@ -158,7 +168,7 @@ class PrioritySolver:
         else:
             x, status = self._sequential(jacobians, velocities, lower, upper)
         self.last_status = status
-        if status < 0 or not _finite(x):
+        if status < 0 or not _finite_vector(x):
             return np.zeros(self.n), False, status if status < 0 else -100, []
         np.maximum(x, lower, out=x)  # np.clip(x, lower, upper), without its Python wrapper
         np.minimum(x, upper, out=x)
@@ -167,23 +177,66 @@ class PrioritySolver:
 
     # -- the two methods -------------------------------------------------------
 
+    def solve_bounded(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+                      bounds: np.ndarray, rows_of_bounds: tuple[np.ndarray, np.ndarray],
+                      out: np.ndarray, keep: bool = True) -> int:
+        """`solve` by the hierarchical method for the stack's cycle: equality rows, at
+        least one, `bounds` with rows (lower, upper) (and those rows), no report; the
+        clipped q̇ into `out` (untouched on failure). Returns the status (< 0: failed,
+        as `solve`'s). `keep` False leaves `stacked` None (a caller that never reads it
+        saves its copies)."""
+        rows = tuple([j.shape[0] for j in jacobians])
+        if rows != self.rows:
+            self.rows = rows
+        self.stacked = self.stacked_lower = None
+        lower, upper = rows_of_bounds
+        x, status = self._hierarchical(jacobians, velocities, lower, upper, rows, None,
+                                       bounds, keep)
+        self.last_status = status
+        if status < 0 or not _finite_vector(x):
+            return status if status < 0 else -100
+        np.maximum(x, lower, out=x)
+        np.minimum(x, upper, out=out)
+        return status
+
     def _hierarchical(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
                       lower: np.ndarray, upper: np.ndarray, rows: tuple[int, ...],
-                      lowers: Sequence[np.ndarray] | None = None) -> tuple[np.ndarray, int]:
+                      lowers: Sequence[np.ndarray] | None = None,
+                      bounds: np.ndarray | None = None, keep: bool = True
+                      ) -> tuple[np.ndarray, int]:
         self._prepare(rows)
-        A = np.concatenate(jacobians)
-        bu = np.concatenate((upper, *velocities))
-        v = bu[self.n:]  # the levels' velocities, stacked (a view)
-        if not (_finite(A) and _finite(v)):
+        flat, A, bl, bu, simple, ends, vl, v = self._work
+        J = jacobians[0]
+        if len(jacobians) == 1 and J.shape == A.shape:
+            np.copyto(A, J)
+        else:  # (a row count or width that does not fit raises, as before)
+            np.concatenate(jacobians, out=A)
+        if bounds is None:
+            np.copyto(bl[:self.n], lower)
+            np.copyto(bu[:self.n], upper)
+        else:  # the rows (lower, upper) at once
+            np.copyto(simple, bounds)
+        velocity = velocities[0]
+        if lowers is None and len(velocities) == 1 and velocity.shape == v.shape:
+            np.copyto(ends, velocity)  # both ends of the equality rows at once
+        else:
+            np.concatenate(velocities, out=v)
+            if lowers is None:
+                np.copyto(vl, v)
+            else:  # interval rows: two-sided inequalities at their level
+                np.concatenate(lowers, out=vl)
+        # the sum of all of DAQP's data is finite unless an entry is not (or it overflows,
+        # or an interval's end is infinite: the exact checks of A and v then settle it)
+        if not (math.isfinite(np.add.reduce(flat)) or (np.isfinite(A).all()
+                                                       and np.isfinite(v).all())):
             return np.zeros(self.n), -100
-        self.stacked = (A, v)
-        if lowers is None:
-            bl = np.concatenate((lower, v))
-        else:  # interval rows: two-sided inequalities at their level
-            bl = np.concatenate((lower, *lowers))
+        if keep:  # arrays of this solve alone (the buffer is filled again next cycle)
+            self.stacked = (A.copy(), v.copy())
+        if lowers is not None:
             if np.isnan(bl).any():  # an infinite end is DAQP's infinity, not an error
                 return np.zeros(self.n), -100
-            self.stacked_lower = bl[self.n:]
+            if keep:
+                self.stacked_lower = vl.copy()
         # one DAQP workspace per structure, its data updated each cycle: daqp.solve's
         # setup and teardown cost ~3 us a call. The zero `sense` starts every solve
         # cold, as daqp.solve does: the same iterations, the same answer.

@@ -170,6 +170,9 @@ class Stack:
         self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
         self._period: tuple[float, np.ndarray] = (0.0, np.zeros(n))
         self._names: list[tuple[str, ...]] = []
+        # the levels of the last solve (a copy, to tell a change) and, when each holds one
+        # task with equality rows, those tasks (else None: the general path)
+        self._plan: tuple[Sequence[Any], list[Task] | None] = ([], None)
         self.bounds = (self._bounds[0], self._bounds[1])
         """The q̇ bounds of the last solve (lower, upper)."""
 
@@ -374,6 +377,17 @@ class Stack:
             self.tree.update(q)
         if update:
             self.update(levels, dt, wrench)
+        plan = self._plan
+        if levels != plan[0]:  # (a list compares its items by identity first: cheap)
+            plan = self._plan = self._make_plan(levels)
+        tasks = plan[1]
+        solver = self.solver
+        # (a stand-in solver, e.g. a test's wrapper of `solve`, takes the general path)
+        if (tasks is not None and type(solver) is PrioritySolver
+                and solver.method == "hierarchical" and self.report is not True):
+            result = self._solve_single(tasks, dt)
+            if result is not None:
+                return result
         jacobians = []
         velocities = []
         names = []
@@ -429,6 +443,60 @@ class Stack:
         return SolveResult(qdot, ok, text, None, self.solver, stacked[0], stacked[1],
                            None if lowers is None else self.solver.stacked_lower,
                            self.solver.rows, names)
+
+
+    def _make_plan(self, levels: Sequence[Sequence[Task]]
+                   ) -> tuple[Sequence[Any], list[Task] | None]:
+        """The levels as they are now (lists, compared with the next cycle's) and their
+        tasks when each level holds one task, a plain (not bound) one: then the names
+        are made here, once."""
+        copy: list[Any] | tuple[Any, ...] = [level if type(level) is tuple else list(level)
+                                             for level in levels]
+        if type(levels) is tuple:
+            copy = tuple(copy)
+        if not levels or any(len(level) != 1 or isinstance(level[0], BoundTask)
+                             for level in levels):
+            return copy, None
+        names = [level[0].level_name for level in levels]
+        if names != self._names:
+            self._names = names
+        return copy, [level[0] for level in levels]
+
+    def _solve_single(self, tasks: list[Task], dt: float) -> SolveResult | None:
+        """`solve` for levels of one equality task each, by the hierarchical method, the
+        report lazy or none: the same operations on the same values, with fewer calls.
+        None when the tasks have no rows (the general path answers, bounds not made)."""
+        jacobians = [t.jacobian for t in tasks]
+        if sum([j.shape[0] for j in jacobians]) == 0:
+            return None
+        velocities = [t.velocity for t in tasks]
+        if self.acceleration_limit is None:
+            self.velocity_bounds(dt)
+        else:
+            self._braking_bounds(self._qpos[self._qpos_index], dt)
+        solver = self.solver
+        previous = self.previous
+        status = solver.solve_bounded(jacobians, velocities, self._bounds, self.bounds,
+                                      previous, bool(self.report))
+        if status < 0:
+            previous[:] = 0.0
+            qdot = np.zeros(self.tree.n_joints)
+        else:
+            qdot = previous.copy()  # (the clipped q̇ went there: a copy costs half `[:] =`)
+        commanded = self.commanded
+        if commanded is not None:
+            period = self._period  # dt as an array (a scalar operand costs a ufunc more)
+            if period[0] != dt:
+                period = self._period = (dt, np.full(len(commanded), dt))
+            np.multiply(previous, period[1], out=self._moved)
+            np.add(commanded, self._moved, out=commanded)
+        if status < 0:
+            return SolveResult(qdot, False, f"solver failed (DAQP exit flag {status})", [])
+        stacked = solver.stacked
+        if stacked is None:  # report False
+            return SolveResult(qdot, True, "optimal", [])
+        return SolveResult(qdot, True, "optimal", None, solver, stacked[0], stacked[1], None,
+                           solver.rows, self._names)
 
 
 def _refused(levels: Sequence[Sequence[Task]], method: str) -> str:
