@@ -40,6 +40,7 @@ the last `update`; the configuration argument is not read again.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -55,6 +56,9 @@ from .controllers.force import wrench_component
 
 ANGLES = frozenset({"roll", "pitch", "yaw", "theta", "azimuth", "elevation"})
 """Coordinates whose errors are wrapped to [-pi, pi]."""
+
+
+_PI, _TWO_PI = math.pi, 2.0 * math.pi  # np.pi and 2.0 * np.pi, as Python floats
 
 
 def wrap(angle: np.ndarray) -> np.ndarray:
@@ -178,10 +182,10 @@ class Task(mink.Task):
         """desired - actual (or force error) at the last update, as an array."""
         # per cycle: views of error and velocity made once (consecutive rows: a slice)
         self._wrapped: np.ndarray | None = None  # the angle errors, wrapped in place
+        self._three = False  # three of them (rpy): `update` unrolls the wrap
         if isinstance(self._angles, slice):
-            n = self._angles.stop - self._angles.start
             self._wrapped = self.error[self._angles]
-            self._pi, self._two_pi = np.full(n, np.pi), np.full(n, 2.0 * np.pi)
+            self._three = self._angles.stop - self._angles.start == 3
         self._force: tuple[np.ndarray, np.ndarray, slice] | None = None  # consecutive
         rows, components = contiguous(self._force_rows), contiguous(self._force_components)
         if force_rows and isinstance(rows, slice) and isinstance(components, slice):
@@ -235,10 +239,15 @@ class Task(mink.Task):
         if self._positions:  # (force rows: their force error, below, replaces it)
             np.subtract(self.desired, values, out=error)
         wrapped = self._wrapped
-        if wrapped is not None:  # wrap(), in place: the same operations
-            np.add(wrapped, self._pi, out=wrapped)
-            np.remainder(wrapped, self._two_pi, out=wrapped)
-            np.subtract(wrapped, self._pi, out=wrapped)
+        if wrapped is not None:  # wrap(), in place, in Python floats (half the cost of
+            # three ufuncs on a few values): the same IEEE operations, and float % is
+            # np.remainder (fmod, then the divisor's sign), bit for bit
+            if self._three:
+                a, b, c = wrapped.tolist()
+                wrapped[:] = ((a + _PI) % _TWO_PI - _PI, (b + _PI) % _TWO_PI - _PI,
+                              (c + _PI) % _TWO_PI - _PI)
+            else:
+                wrapped[:] = [(a + _PI) % _TWO_PI - _PI for a in wrapped.tolist()]
         elif self._angles.size:
             error[self._angles] = wrap(error[self._angles])
         if self._forced:
