@@ -49,6 +49,8 @@ from ..errors import WorkbenchError
 from .indices import contiguous
 
 _BODY_PREFIX = "body:"
+# MuJoCo's functions, looked up once (called every cycle)
+_kinematics, _com_pos, _jac = mujoco.mj_kinematics, mujoco.mj_comPos, mujoco.mj_jac
 
 
 @dataclass(slots=True)
@@ -100,6 +102,7 @@ class FrameTree:
         self.data = self.configuration.data
         m = self.model
         self.joints: tuple[str, ...] = tuple(joints)
+        self._n_joints = len(self.joints)
         joint_ids = []
         for name in self.joints:
             jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
@@ -192,7 +195,7 @@ class FrameTree:
         """
         if q is not None:
             n = len(q)
-            if n == len(self.joints):
+            if n == self._n_joints:
                 self._qpos[self._qpos_index] = q
             elif n == self.model.nq:
                 self._qpos[:] = q
@@ -200,8 +203,9 @@ class FrameTree:
                 raise WorkbenchError(
                     f"configuration has {n} values; expected {len(self.joints)} "
                     f"arm joints or the model's {self.model.nq} positions")
-        mujoco.mj_kinematics(self.model, self.data)
-        mujoco.mj_comPos(self.model, self.data)  # cdof, subtree_com: for mj_jac
+        model, data = self.model, self.data
+        _kinematics(model, data)
+        _com_pos(model, data)  # cdof, subtree_com: for mj_jac
         self.evaluations.clear()
 
     # -- frames ---------------------------------------------------------------
@@ -334,7 +338,7 @@ class FrameTree:
         if frame.fixed:
             return np.zeros((6, len(self.joints)))
         jacp, jacr = self._jac_rows
-        mujoco.mj_jac(self.model, self.data, jacp, jacr, origin, frame.body)
+        _jac(self.model, self.data, jacp, jacr, origin, frame.body)
         arm = self._jac_arm
         if arm is not None:
             return arm

@@ -71,6 +71,9 @@ class LoopState(NamedTuple):
     jacobian: np.ndarray
 
 
+_new_state = tuple.__new__
+
+
 @dataclass(frozen=True)
 class LoopSpec:
     """A kinematic loop as checked when a skill's spec is built (`workbench.spec`).
@@ -246,9 +249,10 @@ class KinematicLoop:
             chain.evaluate_world(rotation, translation, base_t, world, values, jacobian)
             values.setflags(write=False)  # `_keep`, inline (attached: a token)
             jacobian.setflags(write=False)
-            state = memo[self._token] = LoopState(values,  # type: ignore[index]
-                                                  self.coordinates, jacobian)
-            return state
+            # LoopState(...) without its Python-level __new__ (0.1 us)
+            state = memo[self._token] = _new_state(  # type: ignore[index]
+                LoopState, (values, self.coordinates, jacobian))
+            return state  # type: ignore[no-any-return]
         n = len(self.coordinates)
         values = np.empty(n)
         jacobian = np.empty((n, tree.n_joints))
