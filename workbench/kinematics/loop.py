@@ -252,7 +252,7 @@ class KinematicLoop:
             # LoopState(...) without its Python-level __new__ (0.1 us)
             state = memo[self._token] = _new_state(  # type: ignore[index]
                 LoopState, (values, self.coordinates, jacobian))
-            return state  # type: ignore[no-any-return]
+            return state
         n = len(self.coordinates)
         values = np.empty(n)
         jacobian = np.empty((n, tree.n_joints))
