@@ -178,14 +178,14 @@ class PrioritySolver:
     # -- the two methods -------------------------------------------------------
 
     def solve_bounded(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
-                      bounds: np.ndarray, rows_of_bounds: tuple[np.ndarray, np.ndarray],
-                      out: np.ndarray, keep: bool = True) -> int:
+                      rows: tuple[int, ...], bounds: np.ndarray,
+                      rows_of_bounds: tuple[np.ndarray, np.ndarray], out: np.ndarray,
+                      keep: bool = True) -> int:
         """`solve` by the hierarchical method for the stack's cycle: equality rows, at
-        least one, `bounds` with rows (lower, upper) (and those rows), no report; the
-        clipped q̇ into `out` (untouched on failure). Returns the status (< 0: failed,
-        as `solve`'s). `keep` False leaves `stacked` None (a caller that never reads it
-        saves its copies)."""
-        rows = tuple([j.shape[0] for j in jacobians])
+        least one (`rows`: each jacobian's count), `bounds` with rows (lower, upper) (and
+        those rows), no report; the clipped q̇ into `out` (untouched on failure). Returns
+        the status (< 0: failed, as `solve`'s). `keep` False leaves `stacked` None (a
+        caller that never reads it saves its copies)."""
         if rows != self.rows:
             self.rows = rows
         self.stacked = self.stacked_lower = None

@@ -466,17 +466,23 @@ class Stack:
         """`solve` for levels of one equality task each, by the hierarchical method, the
         report lazy or none: the same operations on the same values, with fewer calls.
         None when the tasks have no rows (the general path answers, bounds not made)."""
-        jacobians = [t.jacobian for t in tasks]
-        if sum([j.shape[0] for j in jacobians]) == 0:
+        if len(tasks) == 1:  # (the lists of one task as literals: half the cost)
+            task = tasks[0]
+            J = task.jacobian
+            jacobians, velocities, rows = [J], [task.velocity], (J.shape[0],)
+        else:
+            jacobians = [t.jacobian for t in tasks]
+            velocities = [t.velocity for t in tasks]
+            rows = tuple([j.shape[0] for j in jacobians])
+        if sum(rows) == 0:
             return None
-        velocities = [t.velocity for t in tasks]
         if self.acceleration_limit is None:
             self.velocity_bounds(dt)
         else:
             self._braking_bounds(self._qpos[self._qpos_index], dt)
         solver = self.solver
         previous = self.previous
-        status = solver.solve_bounded(jacobians, velocities, self._bounds, self.bounds,
+        status = solver.solve_bounded(jacobians, velocities, rows, self._bounds, self.bounds,
                                       previous, bool(self.report))
         if status < 0:
             previous[:] = 0.0
