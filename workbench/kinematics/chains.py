@@ -171,6 +171,20 @@ class CartesianChain(PoseChain):
         values[:3] = p
         base_t.dot(world_jacobian, out=jacobian[:3])
 
+    def evaluate_fixed(self, base_t: np.ndarray, base_origin: np.ndarray,
+                       tip_rotation: np.ndarray, tip_origin: np.ndarray, linear: np.ndarray,
+                       angular: np.ndarray, values: np.ndarray, jacobian: np.ndarray) -> None:
+        """`evaluate_world` for a base that never moves, from the world poses of base
+        (``R_base^T``, origin) and tip and the tip's world Jacobian rows (`linear`,
+        `angular`; `FrameTree.jacobian_fill`): the products of
+        `FrameTree.relative_world_jacobian_and_pose` and `evaluate_world`, the
+        translation straight into `values`."""
+        base_t.dot(tip_origin - base_origin, out=values[:3])
+        rpy = rpy_of(base_t.dot(tip_rotation))
+        values[3:] = rpy
+        rpy_rate_map(rpy).dot(base_t.dot(angular), out=jacobian[3:])
+        base_t.dot(linear, out=jacobian[:3])
+
 
 class CylindricalChain(PoseChain):
     """Cylindrical coordinates about the base's z axis, then rpy."""

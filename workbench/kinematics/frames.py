@@ -36,9 +36,10 @@ site, world-fixed ones included, so the tree uses MuJoCo through mink.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
+from functools import partial
 
 import mink
 import mujoco
@@ -343,6 +344,22 @@ class FrameTree:
         if arm is not None:
             return arm
         return self._jac_buffer[:, self._dof_index]  # a copy: the arm's dofs not consecutive
+
+    def jacobian_fill(self, frame: Frame
+                      ) -> tuple[Callable[[], None], np.ndarray, np.ndarray] | None:
+        """For a per-cycle caller (a kinematic loop): ``(fill, linear, angular)``, where
+        ``fill()`` computes the world-aligned Jacobian of the moving model frame `frame`
+        (a handle, as `jacobian`'s) and leaves it in `linear` and `angular` (3 x
+        n_joints views of the tree's buffer, valid until the next Jacobian it computes);
+        None for a frame that does not move, a temporary frame, or arm joints whose dofs
+        are not consecutive. ``fill`` is MuJoCo's ``mj_jac`` with its arguments bound
+        (no Python call): the same call as `jacobian` makes."""
+        arm = self._jac_arm
+        if frame.fixed or frame.kind == "temporary" or arm is None:
+            return None
+        jacp, jacr = self._jac_rows
+        fill = partial(_jac, self.model, self.data, jacp, jacr, frame.translation, frame.body)
+        return fill, arm[:3], arm[3:]
 
     def relative_jacobian(self, base: str, tip: str) -> np.ndarray:
         """Jacobian (6 x n_joints) of the motion of `tip` relative to `base`.

@@ -44,7 +44,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -158,6 +158,8 @@ class KinematicLoop:
         self._token: int | None = None  # attached: the tree's index of its evaluations
         # one pose chain: it, its frames, the sizes of chi and d(chi)/dq
         self._single: tuple[PoseChain, Frame, Frame, int, tuple[int, int]] | None = None
+        # one Cartesian chain on a fixed base: `evaluate_fixed`'s operands, made at attach
+        self._fixed: tuple[Any, ...] | None = None
         self._wrench_chain = next((c for c in reversed(self.feature_chains)
                                    if c.is_feature and isinstance(c, PoseChain)), None)
         self._wrench_rows = np.empty((3, 3))  # `wrench`'s operand, filled in place
@@ -185,10 +187,18 @@ class KinematicLoop:
         self._wrench_frames = (None if chain is None else
                                (tree.frame(chain.base), tree.frame(chain.tip)))
         self._single = None
+        self._fixed = None
         if len(self._parts) == 1 and isinstance(self._parts[0][0], PoseChain):
             chain, _rows, (base, tip) = self._parts[0]  # type: ignore[misc]
             n = len(self.coordinates)
             self._single = (chain, base, tip, n, (n, tree.n_joints))
+            fill = tree.jacobian_fill(tip)
+            if type(chain) is CartesianChain and base.fixed and fill is not None:
+                # the usual motion (a tool over a taught target): its poses and the tip's
+                # Jacobian rows are views the tree refreshes, fetched here once
+                self._fixed = (chain, fill[0], base.rotation.T, base.translation,
+                               tip.rotation, tip.translation, fill[1], fill[2], n,
+                               (n, tree.n_joints))
         return self
 
     def _key(self) -> tuple[object, ...]:
@@ -239,6 +249,21 @@ class KinematicLoop:
         state = memo.get(self._token)  # type: ignore[arg-type]
         if state is not None:
             return state  # type: ignore[return-value]
+        fixed = self._fixed
+        if fixed is not None:  # a Cartesian chain from a fixed base to a moving model frame
+            (chain, fill, base_t, base_origin, tip_rotation, tip_origin, linear, angular,
+             n, shape) = fixed
+            values = np.empty(n)
+            jacobian = np.empty(shape)
+            fill()
+            chain.evaluate_fixed(base_t, base_origin, tip_rotation, tip_origin, linear,
+                                 angular, values, jacobian)
+            values.setflags(write=False)  # `_keep`, inline (attached: a token)
+            jacobian.setflags(write=False)
+            # LoopState(...) without its Python-level __new__ (0.1 us)
+            state = memo[self._token] = _new_state(  # type: ignore[index]
+                LoopState, (values, self.coordinates, jacobian))
+            return state
         single = self._single
         if single is not None:  # one pose chain: no slicing, no dispatch
             chain, base, tip, n, shape = single
