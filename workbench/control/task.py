@@ -27,7 +27,9 @@ task's) -- and checks it there, at the file:line of the element concerned.
 `Task(...)` (Python) checks its arguments.
 
 Tasks are updated on one path, `update_tasks`: a skill's evaluation each
-cycle and `Stack.update` both call it.
+cycle and `Stack.update` both call it (a skill whose one task is over its first
+loop and not force controlled calls that task's `update` with the loop's state,
+which is all `update_tasks` does for it).
 
 mink's conventions. `Task` is a `mink.Task`: ``compute_jacobian(configuration)``
 is ``jacobian`` with one column per degree of freedom of mink's model (zero

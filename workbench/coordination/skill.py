@@ -183,6 +183,10 @@ class Skill:
         # the same coordinate, it would end the motion at once)
         self._error_order = ([t for t in self.tasks if isinstance(t, BoundTask)]
                              + [t for t in self.tasks if not isinstance(t, BoundTask)])
+        # the usual skill: one task, over the first loop, not force controlled (no wrench)
+        lone = self.tasks[0] if len(self.tasks) == 1 else None
+        self._lone = (lone if lone is not None and lone.loop is self.loops[0]
+                      and not lone.needs_wrench else None)
 
     # ------------------------------------------------------------ lifecycle
     def start(self, cycle: Cycle) -> None:
@@ -212,7 +216,11 @@ class Skill:
             self.jacobian = np.vstack([s.jacobian for s in states])
         self._wrench, self._cycle = None, cycle
         tasks = self.tasks
-        update_tasks(tasks, cycle.dt, self._task_wrench, {id(loops[0]): first})
+        lone = self._lone
+        if lone is not None:  # what update_tasks does for it, without its bookkeeping
+            lone.update(first, cycle.dt)
+        else:
+            update_tasks(tasks, cycle.dt, self._task_wrench, {id(loops[0]): first})
         if len(tasks) == 1:  # a copy: a monitor may keep or change the skill's errors
             self.errors = dict(tasks[0].errors)
         else:
