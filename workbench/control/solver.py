@@ -73,6 +73,16 @@ _MARGIN = 1e-9  # sequential levels: a bound active above stays feasible below
 _SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals of ~1e-7
 
 
+try:  # numpy's clip loop without np.clip's Python wrapper: max then min in one call, the
+    # same values bit for bit (NaN and signed zeros included; numpy is pinned)
+    from numpy._core.umath import clip as _clip
+except ImportError:  # pragma: no cover - another numpy: the two calls
+    def _clip(a: np.ndarray, lower: np.ndarray, upper: np.ndarray, *, out: np.ndarray
+              ) -> np.ndarray:
+        np.maximum(a, lower, out=out)
+        return np.minimum(out, upper, out=out)
+
+
 def _finite_vector(a: np.ndarray) -> bool:
     """Whether every entry of a short vector (q̇) is finite: the sum of its Python floats
     is, unless one is not (or it overflows, which the exact check then settles), at a
@@ -170,8 +180,7 @@ class PrioritySolver:
         self.last_status = status
         if status < 0 or not _finite_vector(x):
             return np.zeros(self.n), False, status if status < 0 else -100, []
-        np.maximum(x, lower, out=x)  # np.clip(x, lower, upper), without its Python wrapper
-        np.minimum(x, upper, out=x)
+        _clip(x, lower, upper, out=x)
         reports = self.level_reports(jacobians, velocities, x, names, lowers) if report else []
         return x, True, status, reports
 
@@ -195,8 +204,7 @@ class PrioritySolver:
         self.last_status = status
         if status < 0 or not _finite_vector(x):
             return status if status < 0 else -100
-        np.maximum(x, lower, out=x)
-        np.minimum(x, upper, out=out)
+        _clip(x, lower, upper, out=out)
         return status
 
     def _hierarchical(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],

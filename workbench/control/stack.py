@@ -44,7 +44,7 @@ from ..errors import WorkbenchError
 from ..kinematics.frames import FrameTree
 from ..robot.description import RobotDescription
 from .bound_task import BoundTask
-from .solver import LevelReport, PrioritySolver
+from .solver import LevelReport, PrioritySolver, _clip
 from .task import Task, update_tasks
 
 _RESYNC = 0.05  # rad: a commanded position this far from the measured one is dropped
@@ -157,8 +157,8 @@ class Stack:
         # (see `_constants`), row 2 the gap above, rows 3-6 the distances: one buffer, so
         # that the far test (rows 0-2) and the usual one (rows 2-6) reduce one slice each
         rows = np.zeros((7, n))
-        self._far = rows[:3]
-        self._inside = rows[:2]
+        self._far = rows[:3].reshape(-1)  # (a 1-d view: its reduction costs less)
+        self._inside = (rows[0], rows[1])  # (views made once: an index costs 0.1 us)
         self._checks = rows[2:]
         self._gap = self._checks[0]
         self._distance = self._checks[1:]
@@ -243,15 +243,14 @@ class Stack:
             np.abs(gap, out=gap)
             np.subtract(resync, gap, out=gap)  # < 0 exactly where |c - q| > _RESYNC
             near_upper, near_lower, far_lo, far_hi = self._far_constants
-            inside = self._inside
-            np.subtract(near_upper, c, out=inside[0])
-            np.subtract(c, near_lower, out=inside[1])
-            if _smallest(self._far, None) >= 0.0:  # NaN: not far
+            inside_upper, inside_lower = self._inside
+            np.subtract(near_upper, c, out=inside_upper)
+            np.subtract(c, near_lower, out=inside_lower)
+            if _smallest(self._far) >= 0.0:  # NaN: not far
                 # every joint beyond its braking margin: the braking rows below are
                 # exactly the velocity limit's (see `_constants`), so only the step bound
                 np.add(self.previous, step_pm, out=bounds)
-                np.maximum(bounds, far_lo, out=bounds)
-                np.minimum(bounds, far_hi, out=bounds)
+                _clip(bounds, far_lo, far_hi, out=bounds)
                 return
             # (upper - c, lower - c) / (a dt²/2, -a dt²/2): (upper - c, c - lower) / (a dt²/2)
             # exactly (a negated difference and quotient are exact), >= 0 within the limits
@@ -277,8 +276,7 @@ class Stack:
         np.negative(x_up, out=x_up)
         # no velocity step larger than a·dt, within the position bounds
         np.add(self.previous, step_pm, out=bounds)
-        np.maximum(bounds, x_lo, out=bounds)
-        np.minimum(bounds, x_up, out=bounds)
+        _clip(bounds, x_lo, x_up, out=bounds)  # max then min
 
     def _constants(self, dt: float) -> None:
         """For `_braking_bounds` at period `dt`: a dt, the rows (-a dt, a dt), -a dt,
