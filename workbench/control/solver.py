@@ -76,11 +76,8 @@ _SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals 
 try:  # numpy's clip loop without np.clip's Python wrapper: max then min in one call, the
     # same values bit for bit (NaN and signed zeros included; numpy is pinned)
     from numpy._core.umath import clip as _clip
-except ImportError:  # pragma: no cover - another numpy: the two calls
-    def _clip(a: np.ndarray, lower: np.ndarray, upper: np.ndarray, *, out: np.ndarray
-              ) -> np.ndarray:
-        np.maximum(a, lower, out=out)
-        return np.minimum(out, upper, out=out)
+except ImportError:  # pragma: no cover - another numpy: its clip (the same loop)
+    from numpy import clip as _clip
 
 
 def _finite_vector(a: np.ndarray) -> bool:

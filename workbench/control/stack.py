@@ -35,69 +35,21 @@ method only: the sequential one fails so, its status naming the task's place.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy._core.umath import clip as _clip  # np.clip's loop without its wrapper (solver.py)
 
 from ..errors import WorkbenchError
 from ..kinematics.frames import FrameTree
 from ..robot.description import RobotDescription
 from .bound_task import BoundTask
-from .solver import LevelReport, PrioritySolver, _clip
+from .result import SolveResult
+from .solver import PrioritySolver
 from .task import Task, update_tasks
 
 _RESYNC = 0.05  # rad: a commanded position this far from the measured one is dropped
 _smallest = np.minimum.reduce  # a.min()'s wrapper costs 2x
-
-
-@dataclass(slots=True)
-class SolveResult:
-    """What one cycle commands, and why.
-
-    ``levels`` (the per-level report) is computed when first read, from the
-    rows kept with the result (the hierarchical solve's stacked rows, made for
-    that solve alone: nothing to copy), and a trace or viewer that reads the
-    report gets the same figures as an eager one.
-    """
-
-    qdot: np.ndarray
-    """Arm joint velocities (rad/s), order of the tree's joints; zeros when not ok."""
-    ok: bool
-    status: str
-    """``"optimal"``, or what failed (the coordination layer raises ``error``)."""
-    _levels: list[LevelReport] | None = None
-    # the report's inputs, until it is read: slots, not a tuple, so that a trace keeping
-    # every cycle's result keeps one new object a cycle (fewer for the garbage collector)
-    _solver: PrioritySolver | None = field(default=None, repr=False)
-    _stacked: np.ndarray | None = field(default=None, repr=False)
-    _velocity: np.ndarray | None = field(default=None, repr=False)
-    _lower: np.ndarray | None = field(default=None, repr=False)  # bound rows' lower ends
-    _counts: Sequence[int] = field(default=(), repr=False)
-    _names: Sequence[tuple[str, ...]] = field(default=(), repr=False)
-
-    @property
-    def levels(self) -> list[LevelReport]:
-        """Per task level, highest first (see `LevelReport`)."""
-        if self._levels is None:
-            if self._solver is None:
-                self._levels = []
-            else:
-                stacked, velocity = self._stacked, self._velocity
-                assert stacked is not None and velocity is not None
-                jacobians, velocities, end = [], [], 0
-                lower = self._lower
-                lowers: list[np.ndarray] | None = None if lower is None else []
-                for k in self._counts:  # the levels' rows, as views of the stacked ones
-                    jacobians.append(stacked[end:end + k])
-                    velocities.append(velocity[end:end + k])
-                    if lowers is not None and lower is not None:
-                        lowers.append(lower[end:end + k])
-                    end += k
-                self._levels = self._solver.level_reports(jacobians, velocities, self.qdot,
-                                                          self._names, lowers)
-                self._solver = self._stacked = self._velocity = self._lower = None
-        return self._levels
 
 
 class Stack:
@@ -149,19 +101,15 @@ class Stack:
         self._qpos = tree.data.qpos
         self._qpos_index = tree.qpos_index
         self._bounds = np.zeros((2, n))  # rows: lower, upper (views below, filled in place)
-        # rows: _RESYNC - |commanded - q|, then the distances to the upper limit (twice)
-        # and to the lower one (twice) over a dt²/2, later speeds: one reduction tells
-        # whether a cycle is usual, and every operation after it has operands of one shape
-        # (a broadcast operand or a scalar costs a ufunc call up to twice as much)
-        # rows 0-1: how far the commanded position is inside the limits' braking margins
-        # (see `_constants`), row 2 the gap above, rows 3-6 the distances: one buffer, so
-        # that the far test (rows 0-2) and the usual one (rows 2-6) reduce one slice each
+        # rows: how far the commanded position is inside the braking margins (upper,
+        # lower: see `_constants`), _RESYNC - |commanded - q|, then the distances to the
+        # upper limit (twice) and the lower one (twice) over a dt²/2, later speeds: one
+        # reduction tells a far cycle (rows 0-2), one a usual cycle (rows 2-6), and every
+        # operation has operands of one shape (a broadcast one costs up to twice as much)
         rows = np.zeros((7, n))
         self._far = rows[:3].reshape(-1)  # (a 1-d view: its reduction costs less)
         self._inside = (rows[0], rows[1])  # (views made once: an index costs 0.1 us)
-        self._checks = rows[2:]
-        self._gap = self._checks[0]
-        self._distance = self._checks[1:]
+        self._checks, self._gap, self._distance = rows[2:], rows[2], rows[3:]
         self._rows = (self._distance[:2], self._distance[2:])
         self._ones = np.ones((4, n))
         self._cached: tuple[Any, ...] = (None,) * 5  # what the constants are for
@@ -170,8 +118,7 @@ class Stack:
         self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
         self._period: tuple[float, np.ndarray] = (0.0, np.zeros(n))
         self._names: list[tuple[str, ...]] = []
-        # the levels of the last solve (a copy, to tell a change) and, when each holds one
-        # task with equality rows, those tasks (else None: the general path)
+        # the last levels (a copy) and their tasks if each holds one plain task, else None
         self._plan: tuple[Sequence[Any], list[Task] | None] = ([], None)
         self.bounds = (self._bounds[0], self._bounds[1])
         """The q̇ bounds of the last solve (lower, upper)."""
@@ -247,8 +194,7 @@ class Stack:
             np.subtract(near_upper, c, out=inside_upper)
             np.subtract(c, near_lower, out=inside_lower)
             if _smallest(self._far) >= 0.0:  # NaN: not far
-                # every joint beyond its braking margin: the braking rows below are
-                # exactly the velocity limit's (see `_constants`), so only the step bound
+                # beyond every braking margin the braking rows are -v, v (see `_constants`)
                 np.add(self.previous, step_pm, out=bounds)
                 _clip(bounds, far_lo, far_hi, out=bounds)
                 return
@@ -295,26 +241,18 @@ class Stack:
         self._cached = (dt, a, v, self.upper, self.lower)
         self._constants_now = (step, step_pm, minus, half_pm, limit, limits,
                                np.full(len(v), _RESYNC))
-        # The braking margin: at a distance d (to either limit) the braking row is
-        # g(d) = -a dt (sqrt(d / (a dt²/2) + 1) - 1) by the operations of `_braking_bounds`,
-        # each rounded monotonically, so g never increases with d; where g(d0) <= -v,
-        # max(g(d), -v) is -v, bit for bit, at every d >= d0. d0 is the exact solution
-        # of g = -v and a little more, checked with those very operations (a joint where
-        # the check fails, or a zero limit, has no margin: it never takes the far path).
-        # The far test c <= upper - D, c >= lower + D adds to d0 a margin far above the
-        # rounding of those differences, so that it holds only where fl(upper - c) >= d0
-        # and fl(c - lower) >= d0.
+        # Braking margins: at a distance d to a limit, `_braking_bounds` computes the row
+        # g(d) = -a dt (sqrt(d / (a dt²/2) + 1) - 1), each operation rounded monotonically:
+        # where g(d0) <= -v (checked here by those operations) max(g(d), -v) is -v bit for
+        # bit at every d >= d0 (d0: g = -v solved exactly, plus 1e-7). The far test
+        # c <= upper - D, c >= lower + D adds to d0 a margin far above its rounding.
         with np.errstate(all="ignore"):
-            exact = half * ((v / step + 1.0) ** 2 - 1.0)
-            d0 = exact * (1.0 + 1e-7)
-            g = np.multiply(np.sqrt(d0 / half + 1.0) - 1.0, -step)
-            good = (g <= -v) & np.isfinite(d0) & (v > 0.0) & (step > 0.0)
+            d0 = half * ((v / step + 1.0) ** 2 - 1.0) * (1.0 + 1e-7)
+            good = (np.multiply(np.sqrt(d0 / half + 1.0) - 1.0, -step) <= -v) & (v > 0.0)
             margin = d0 * (1.0 + 1e-9) + 1e-9 * (1.0 + np.abs(self.upper) + np.abs(self.lower))
-            margin = np.where(good & np.isfinite(margin), margin, np.inf)
-            near_upper = self.upper - margin  # -inf where no margin: never far
-            near_lower = self.lower + margin
-        self._far_constants = (near_upper, near_lower, limit[2:].copy(),
-                               np.negative(limit[:2]))
+            margin = np.where(good & (step > 0.0) & np.isfinite(margin), margin, np.inf)
+            self._far_constants = (self.upper - margin, self.lower + margin,  # inf: never
+                                   limit[2:].copy(), np.negative(limit[:2]))
 
     def _braking_bounds_outside(self, q: np.ndarray, step: np.ndarray, dt: float) -> None:
         """`_braking_bounds` at the commanded position `q`, past a limit."""
@@ -375,20 +313,15 @@ class Stack:
             self.tree.update(q)
         if update:
             self.update(levels, dt, wrench)
-        plan = self._plan
-        if levels != plan[0]:  # (a list compares its items by identity first: cheap)
-            plan = self._plan = self._make_plan(levels)
-        tasks = plan[1]
-        solver = self.solver
-        # (a stand-in solver, e.g. a test's wrapper of `solve`, takes the general path)
+        if levels != self._plan[0]:  # (a list compares its items by identity first: cheap)
+            self._plan = self._make_plan(levels)
+        tasks = self._plan[1]
+        solver = self.solver  # (a stand-in, e.g. a test's wrapper: the general path)
         if (tasks is not None and type(solver) is PrioritySolver
-                and solver.method == "hierarchical" and self.report is not True):
-            result = self._solve_single(tasks, dt)
-            if result is not None:
-                return result
-        jacobians = []
-        velocities = []
-        names = []
+                and solver.method == "hierarchical" and self.report is not True
+                and (result := self._solve_single(tasks, dt)) is not None):
+            return result
+        jacobians, velocities, names = [], [], []
         bounded = False
         for level in levels:
             if len(level) == 1:
@@ -423,13 +356,7 @@ class Stack:
                                                       names, eager, lowers)
         text = "optimal" if ok else f"solver failed (DAQP exit flag {status})"
         self.previous[:] = qdot if ok else 0.0
-        commanded = self.commanded
-        if commanded is not None:
-            period = self._period  # dt as an array (a scalar operand costs a ufunc more)
-            if period[0] != dt:
-                period = self._period = (dt, np.full(len(commanded), dt))
-            np.multiply(self.previous, period[1], out=self._moved)
-            np.add(commanded, self._moved, out=commanded)
+        self._advance(dt)
         if eager or not ok or not self.report:
             return SolveResult(qdot, ok, text, reports)
         # "lazy": keep this cycle's rows (the tasks' change) for a report computed when read
@@ -443,15 +370,23 @@ class Stack:
                            self.solver.rows, names)
 
 
+    def _advance(self, dt: float) -> None:
+        """The commanded position integrates this solve's q̇ (``previous``)."""
+        commanded = self.commanded
+        if commanded is not None:
+            period = self._period  # dt as an array (a scalar operand costs a ufunc more)
+            if period[0] != dt:
+                period = self._period = (dt, np.full(len(commanded), dt))
+            np.multiply(self.previous, period[1], out=self._moved)
+            np.add(commanded, self._moved, out=commanded)
+
     def _make_plan(self, levels: Sequence[Sequence[Task]]
                    ) -> tuple[Sequence[Any], list[Task] | None]:
-        """The levels as they are now (lists, compared with the next cycle's) and their
-        tasks when each level holds one task, a plain (not bound) one: then the names
-        are made here, once."""
-        copy: list[Any] | tuple[Any, ...] = [level if type(level) is tuple else list(level)
-                                             for level in levels]
-        if type(levels) is tuple:
-            copy = tuple(copy)
+        """A copy of the levels (of their types, to compare) and their tasks if each
+        level holds one plain (not bound) task, the names then made here, once."""
+        copy: Sequence[Any] = [level if type(level) is tuple else list(level)
+                               for level in levels]
+        copy = tuple(copy) if type(levels) is tuple else copy
         if not levels or any(len(level) != 1 or isinstance(level[0], BoundTask)
                              for level in levels):
             return copy, None
@@ -461,16 +396,13 @@ class Stack:
         return copy, [level[0] for level in levels]
 
     def _solve_single(self, tasks: list[Task], dt: float) -> SolveResult | None:
-        """`solve` for levels of one equality task each, by the hierarchical method, the
-        report lazy or none: the same operations on the same values, with fewer calls.
-        None when the tasks have no rows (the general path answers, bounds not made)."""
+        """`solve` for levels of one plain task each, hierarchical, the report lazy or none:
+        the same operations, fewer calls. None when there are no rows (the general path)."""
         if len(tasks) == 1:  # (the lists of one task as literals: half the cost)
-            task = tasks[0]
-            J = task.jacobian
-            jacobians, velocities, rows = [J], [task.velocity], (J.shape[0],)
+            J = tasks[0].jacobian
+            jacobians, velocities, rows = [J], [tasks[0].velocity], (J.shape[0],)
         else:
-            jacobians = [t.jacobian for t in tasks]
-            velocities = [t.velocity for t in tasks]
+            jacobians, velocities = [t.jacobian for t in tasks], [t.velocity for t in tasks]
             rows = tuple([j.shape[0] for j in jacobians])
         if sum(rows) == 0:
             return None
@@ -479,21 +411,12 @@ class Stack:
         else:
             self._braking_bounds(self._qpos[self._qpos_index], dt)
         solver = self.solver
-        previous = self.previous
         status = solver.solve_bounded(jacobians, velocities, rows, self._bounds, self.bounds,
-                                      previous, bool(self.report))
+                                      self.previous, bool(self.report))
         if status < 0:
-            previous[:] = 0.0
-            qdot = np.zeros(self.tree.n_joints)
-        else:
-            qdot = previous.copy()  # (the clipped q̇ went there: a copy costs half `[:] =`)
-        commanded = self.commanded
-        if commanded is not None:
-            period = self._period  # dt as an array (a scalar operand costs a ufunc more)
-            if period[0] != dt:
-                period = self._period = (dt, np.full(len(commanded), dt))
-            np.multiply(previous, period[1], out=self._moved)
-            np.add(commanded, self._moved, out=commanded)
+            self.previous[:] = 0.0
+        qdot = self.previous.copy()  # (the clipped q̇ went there: a copy costs half `[:] =`)
+        self._advance(dt)
         if status < 0:
             return SolveResult(qdot, False, f"solver failed (DAQP exit flag {status})", [])
         stacked = solver.stacked
