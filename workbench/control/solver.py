@@ -192,16 +192,36 @@ class PrioritySolver:
         those rows), no report; the clipped q̇ into `out` (untouched on failure). Returns
         the status (< 0: failed, as `solve`'s). `keep` False leaves `stacked` None (a
         caller that never reads it saves its copies)."""
+        if rows != self._structure:
+            self._prepare(rows)
         if rows != self.rows:
             self.rows = rows
-        self.stacked = self.stacked_lower = None
-        lower, upper = rows_of_bounds
-        x, status = self._hierarchical(jacobians, velocities, lower, upper, rows, None,
-                                       bounds, keep)
+        self.stacked_lower = None
+        # `_hierarchical`'s steps for equality rows and (lower, upper) in one array
+        flat, A, bl, bu, simple, ends, vl, v = self._work
+        J = jacobians[0]
+        if len(jacobians) == 1 and J.shape == A.shape:
+            np.copyto(A, J)
+        else:  # (a row count or width that does not fit raises)
+            np.concatenate(jacobians, out=A)
+        np.copyto(simple, bounds)
+        velocity = velocities[0]
+        if len(velocities) == 1 and velocity.shape == v.shape:
+            np.copyto(ends, velocity)
+        else:
+            np.concatenate(velocities, out=v)
+            np.copyto(vl, v)
+        if not (math.isfinite(np.add.reduce(flat)) or (np.isfinite(A).all()
+                                                       and np.isfinite(v).all())):
+            self.stacked = None
+            self.last_status = -100
+            return -100
+        self.stacked = (A.copy(), v.copy()) if keep else None
+        x, status = self._daqp(A, bu, bl)
         self.last_status = status
         if status < 0 or not _finite_vector(x):
             return status if status < 0 else -100
-        _clip(x, lower, upper, out=out)
+        _clip(x, rows_of_bounds[0], rows_of_bounds[1], out=out)
         return status
 
     def _hierarchical(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
@@ -242,6 +262,10 @@ class PrioritySolver:
                 return np.zeros(self.n), -100
             if keep:
                 self.stacked_lower = vl.copy()
+        return self._daqp(A, bu, bl)
+
+    def _daqp(self, A: np.ndarray, bu: np.ndarray, bl: np.ndarray) -> tuple[np.ndarray, int]:
+        """DAQP's hierarchical solve of the workspace's data: (x, exit flag)."""
         # one DAQP workspace per structure, its data updated each cycle: daqp.solve's
         # setup and teardown cost ~3 us a call. The zero `sense` starts every solve
         # cold, as daqp.solve does: the same iterations, the same answer.
