@@ -185,13 +185,11 @@ class PrioritySolver:
 
     def solve_bounded(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
                       rows: tuple[int, ...], bounds: np.ndarray,
-                      rows_of_bounds: tuple[np.ndarray, np.ndarray], out: np.ndarray,
-                      keep: bool = True) -> int:
+                      rows_of_bounds: tuple[np.ndarray, np.ndarray], out: np.ndarray) -> int:
         """`solve` by the hierarchical method for the stack's cycle: equality rows, at
         least one (`rows`: each jacobian's count), `bounds` with rows (lower, upper) (and
         those rows), no report; the clipped q̇ into `out` (untouched on failure). Returns
-        the status (< 0: failed, as `solve`'s). `keep` False leaves `stacked` None (a
-        caller that never reads it saves its copies)."""
+        the status (< 0: failed, as `solve`'s)."""
         if rows != self._structure:
             self._prepare(rows)
         if rows != self.rows:
@@ -216,7 +214,7 @@ class PrioritySolver:
             self.stacked = None
             self.last_status = -100
             return -100
-        self.stacked = (A.copy(), v.copy()) if keep else None
+        self.stacked = (A.copy(), v.copy())  # (the buffer is filled again next cycle)
         x, status = self._daqp(A, bu, bl)
         self.last_status = status
         if status < 0 or not _finite_vector(x):
@@ -226,8 +224,7 @@ class PrioritySolver:
 
     def _hierarchical(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
                       lower: np.ndarray, upper: np.ndarray, rows: tuple[int, ...],
-                      lowers: Sequence[np.ndarray] | None = None,
-                      bounds: np.ndarray | None = None, keep: bool = True
+                      lowers: Sequence[np.ndarray] | None = None
                       ) -> tuple[np.ndarray, int]:
         self._prepare(rows)
         flat, A, bl, bu, simple, ends, vl, v = self._work
@@ -236,11 +233,8 @@ class PrioritySolver:
             np.copyto(A, J)
         else:  # (a row count or width that does not fit raises, as before)
             np.concatenate(jacobians, out=A)
-        if bounds is None:
-            np.copyto(bl[:self.n], lower)
-            np.copyto(bu[:self.n], upper)
-        else:  # the rows (lower, upper) at once
-            np.copyto(simple, bounds)
+        np.copyto(bl[:self.n], lower)
+        np.copyto(bu[:self.n], upper)
         velocity = velocities[0]
         if lowers is None and len(velocities) == 1 and velocity.shape == v.shape:
             np.copyto(ends, velocity)  # both ends of the equality rows at once
@@ -255,13 +249,12 @@ class PrioritySolver:
         if not (math.isfinite(np.add.reduce(flat)) or (np.isfinite(A).all()
                                                        and np.isfinite(v).all())):
             return np.zeros(self.n), -100
-        if keep:  # arrays of this solve alone (the buffer is filled again next cycle)
-            self.stacked = (A.copy(), v.copy())
+        # arrays of this solve alone (the buffer is filled again next cycle)
+        self.stacked = (A.copy(), v.copy())
         if lowers is not None:
             if np.isnan(bl).any():  # an infinite end is DAQP's infinity, not an error
                 return np.zeros(self.n), -100
-            if keep:
-                self.stacked_lower = vl.copy()
+            self.stacked_lower = vl.copy()
         return self._daqp(A, bu, bl)
 
     def _daqp(self, A: np.ndarray, bu: np.ndarray, bl: np.ndarray) -> tuple[np.ndarray, int]:

@@ -412,7 +412,7 @@ class Stack:
             self._braking_bounds(self._qpos[self._qpos_index], dt)
         solver = self.solver
         status = solver.solve_bounded(jacobians, velocities, rows, self._bounds, self.bounds,
-                                      self.previous, bool(self.report))
+                                      self.previous)
         if status < 0:
             self.previous[:] = 0.0
         qdot = self.previous.copy()  # (the clipped q̇ went there: a copy costs half `[:] =`)
@@ -420,7 +420,7 @@ class Stack:
         if status < 0:
             return SolveResult(qdot, False, f"solver failed (DAQP exit flag {status})", [])
         stacked = solver.stacked
-        if stacked is None:  # report False
+        if not self.report or stacked is None:
             return SolveResult(qdot, True, "optimal", [])
         return SolveResult(qdot, True, "optimal", None, solver, stacked[0], stacked[1], None,
                            solver.rows, self._names)
