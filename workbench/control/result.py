@@ -16,9 +16,9 @@ class SolveResult:
     """What one cycle commands, and why.
 
     ``levels`` (the per-level report) is computed when first read, from the
-    rows kept with the result (the hierarchical solve's stacked rows, made for
-    that solve alone: nothing to copy), and a trace or viewer that reads the
-    report gets the same figures as an eager one.
+    rows kept with the result (copies of the hierarchical solve's stacked rows,
+    made for that solve alone), and a trace or viewer that reads the report gets
+    the same figures as an eager one.
     """
 
     qdot: np.ndarray
