@@ -101,11 +101,10 @@ class Stack:
         self._qpos = tree.data.qpos
         self._qpos_index = tree.qpos_index
         self._bounds = np.zeros((2, n))  # rows: lower, upper (views below, filled in place)
-        # rows: how far the commanded position is inside the braking margins (upper,
-        # lower: see `_constants`), _RESYNC - |commanded - q|, then the distances to the
-        # upper limit (twice) and the lower one (twice) over a dt²/2, later speeds: one
-        # reduction tells a far cycle (rows 0-2), one a usual cycle (rows 2-6), and every
-        # operation has operands of one shape (a broadcast one costs up to twice as much)
+        # rows: how far the commanded position is inside the braking margins (upper, lower:
+        # `_constants`), _RESYNC - |commanded - q|, the distances to the upper limit (twice)
+        # and lower one (twice) over a dt²/2, later speeds: one reduction tells a far cycle
+        # (rows 0-2), one a usual one (2-6); operands of one shape (a broadcast costs 2x)
         rows = np.zeros((7, n))
         self._far = rows[:3].reshape(-1)  # (a 1-d view: its reduction costs less)
         self._inside = (rows[0], rows[1])  # (views made once: an index costs 0.1 us)
@@ -115,6 +114,7 @@ class Stack:
         self._cached: tuple[Any, ...] = (None,) * 5  # what the constants are for
         self._constants_now: tuple[np.ndarray, ...] = ()
         self._far_constants: tuple[np.ndarray, ...] = ()
+        self._near = 0  # cycles left before the far test is tried again (both paths agree)
         self._moved = np.zeros(n)  # q̇ dt, the commanded position's step
         self._period: tuple[float, np.ndarray] = (0.0, np.zeros(n))
         self._names: list[tuple[str, ...]] = []
@@ -189,15 +189,18 @@ class Stack:
             np.subtract(c, q, out=gap)
             np.abs(gap, out=gap)
             np.subtract(resync, gap, out=gap)  # < 0 exactly where |c - q| > _RESYNC
-            near_upper, near_lower, far_lo, far_hi = self._far_constants
-            inside_upper, inside_lower = self._inside
-            np.subtract(near_upper, c, out=inside_upper)
-            np.subtract(c, near_lower, out=inside_lower)
-            if _smallest(self._far) >= 0.0:  # NaN: not far
-                # beyond every braking margin the braking rows are -v, v (see `_constants`)
-                np.add(self.previous, step_pm, out=bounds)
-                _clip(bounds, far_lo, far_hi, out=bounds)
-                return
+            if self._near:  # near a limit lately: the far test every 8th cycle only
+                self._near -= 1
+            else:
+                near_upper, near_lower, far_lo, far_hi = self._far_constants
+                np.subtract(near_upper, c, out=self._inside[0])
+                np.subtract(c, near_lower, out=self._inside[1])
+                if _smallest(self._far) >= 0.0:  # NaN: not far
+                    # beyond every braking margin the braking rows are -v, v (`_constants`)
+                    np.add(self.previous, step_pm, out=bounds)
+                    _clip(bounds, far_lo, far_hi, out=bounds)
+                    return
+                self._near = 7
             # (upper - c, lower - c) / (a dt²/2, -a dt²/2): (upper - c, c - lower) / (a dt²/2)
             # exactly (a negated difference and quotient are exact), >= 0 within the limits
             np.subtract(limits, c, out=x)
@@ -380,10 +383,8 @@ class Stack:
             np.multiply(self.previous, period[1], out=self._moved)
             np.add(commanded, self._moved, out=commanded)
 
-    def _make_plan(self, levels: Sequence[Sequence[Task]]
-                   ) -> tuple[Sequence[Any], list[Task] | None]:
-        """A copy of the levels (of their types, to compare) and their tasks if each
-        level holds one plain (not bound) task, the names then made here, once."""
+    def _make_plan(self, levels: Sequence[Sequence[Task]]) -> tuple[Sequence[Any], Any]:
+        """A copy of the levels (to compare) and their tasks if each holds one plain task."""
         copy: Sequence[Any] = [level if type(level) is tuple else list(level)
                                for level in levels]
         copy = tuple(copy) if type(levels) is tuple else copy
@@ -419,8 +420,7 @@ class Stack:
         self._advance(dt)
         if status < 0:
             return SolveResult(qdot, False, f"solver failed (DAQP exit flag {status})", [])
-        stacked = solver.stacked
-        if not self.report or stacked is None:
+        if not self.report or (stacked := solver.stacked) is None:
             return SolveResult(qdot, True, "optimal", [])
         return SolveResult(qdot, True, "optimal", None, solver, stacked[0], stacked[1], None,
                            solver.rows, self._names)
