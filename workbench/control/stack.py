@@ -193,10 +193,10 @@ class Stack:
                 self._near -= 1
             else:
                 near_upper, near_lower, far_lo, far_hi = self._far_constants
-                np.subtract(near_upper, c, out=self._inside[0])
-                np.subtract(c, near_lower, out=self._inside[1])
-                if _smallest(self._far) >= 0.0:  # NaN: not far
-                    # beyond every braking margin the braking rows are -v, v (`_constants`)
+                inside_upper, inside_lower = self._inside
+                np.subtract(near_upper, c, out=inside_upper)
+                np.subtract(c, near_lower, out=inside_lower)
+                if _smallest(self._far) >= 0.0:  # all beyond the margins: rows -v, v (NaN: no)
                     np.add(self.previous, step_pm, out=bounds)
                     _clip(bounds, far_lo, far_hi, out=bounds)
                     return
