@@ -25,11 +25,11 @@ import math
 import signal
 import sys
 import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from . import load
+from .cli_args import body_vectors, file_target
 from .dsl.values import is_basic
 from .errors import WorkbenchError
 from .model import Library, Parameter
@@ -168,34 +168,6 @@ def _perturb(items: list[str]) -> dict[str, tuple[float, float, float]]:
                         "displaced")
 
 
-def body_vectors(items: list[str], option: str, shape: str, valid: Callable[[float], bool],
-                 invalid: str, twice: str = "given") -> dict[str, tuple[float, float, float]]:
-    """``BODY=x,y,z`` options by body: three finite numbers each that `valid` accepts
-    (else `invalid` is said), a body once (else it "is `twice` twice")."""
-    out: dict[str, tuple[float, float, float]] = {}
-    for item in items:
-        body, eq, rest = item.partition("=")
-        body = body.strip()
-        expected = f"{option} {item}: expected {shape}"
-        if not eq or not body:
-            raise WorkbenchError(expected)
-        texts = rest.split(",")
-        if len(texts) != 3:
-            raise WorkbenchError(f"{expected}, got {len(texts)} values")
-        values: list[float] = []
-        for text in texts:
-            try:
-                values.append(float(text))
-            except ValueError:
-                raise WorkbenchError(f"{expected}: '{text.strip()}' is not a number") from None
-        if not all(math.isfinite(v) and valid(v) for v in values):
-            raise WorkbenchError(f"{option} {item}: {invalid}")
-        if body in out:
-            raise WorkbenchError(f"{option} {item}: body '{body}' is {twice} twice")
-        out[body] = (values[0], values[1], values[2])
-    return out
-
-
 def cmd_run(args: argparse.Namespace) -> int:
     from .sim.scene import check_bodies, list_scenes
 
@@ -241,19 +213,6 @@ def cmd_run(args: argparse.Namespace) -> int:
     finally:
         if viewer is not None:
             viewer.close()
-
-
-def file_target(path: str | None, flag: str) -> Path | None:
-    """The file `flag` (--html, --save, sweep's and plot's -o) names, checked before
-    the work (a write error afterwards still exits 2)."""
-    if path is None:
-        return None
-    out = Path(path)
-    if out.is_dir():
-        raise WorkbenchError(f"{flag} {path}: is a folder; name the file to write")
-    if not out.parent.is_dir():
-        raise WorkbenchError(f"{flag} {path}: folder {out.parent} does not exist")
-    return out
 
 
 def _report(view: Parameter, result: RunResult, as_json: bool) -> None:

@@ -36,7 +36,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     matplotlib.use("Agg")  # a file, never a window
     import matplotlib.pyplot as plt
 
-    from .cli import file_target
+    from .cli_args import file_target
 
     run = _load(args.run)
     out = file_target(args.output or str(Path(args.run).with_suffix(".png")), "-o")

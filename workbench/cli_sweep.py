@@ -26,7 +26,7 @@ from .model import Parameter
 
 
 def _sigmas(items: list[str]) -> dict[str, tuple[float, float, float]]:
-    from .cli import body_vectors
+    from .cli_args import body_vectors
 
     return body_vectors(items, "--perturb-sigma", "BODY=sx,sy,sz (standard deviations, m)",
                         lambda v: 0 <= v <= 0.1, "standard deviations must be 0-0.1 m")

@@ -23,23 +23,20 @@ a method of its own (what it reads and what it changes in its docstring):
    one after another, each run-to-completion
    (`workbench.coordination.interpreter.process_events`); an event that ends
    the root skill ends the run;
-7. **advance** (`_advance`): the robot moves on one period (physics substeps;
-   paced to real time if asked), the loop's clock with it.
+7. **advance** (`_advance`): the robot and the loop's clock move on one period.
 
 An exception of a skill's evaluation or of a monitor (phases 2-3) ends the run
 with ``error`` at once (`_fail`: zero velocity, every running skill stopped, no
 transition taking the event, the cycle's trace row and event recorded); the cycle
-still advances. The run ends when the root skill ends with an event,
-or at the timeout (`run`).
+still advances. The run ends when the root skill ends with an event, or at the
+timeout (`run`). A fault, an ``error`` end and `stop` set the robot's safe outputs.
 
-``timing`` adds up wall seconds per part of the cycle, as the benchmarks read
-them: ``robot`` (read and its checks, advance), ``evaluate`` (phase 2),
-``coordination`` (phases 3, 5 and 6: monitors, priority order, command,
-trace, events) and ``solve`` (phase 4).
+``timing`` adds up wall seconds per part of the cycle, as the benchmarks read them:
+``robot`` (read and its checks, advance), ``evaluate`` (phase 2), ``coordination``
+(phases 3, 5, 6: monitors, priority order, command, trace, events), ``solve`` (4).
 
-A control loop runs a skill's spec (`workbench.spec`): given a skill parameter
-it makes the spec itself (and makes it again in `refresh`, after edits);
-`ControlLoop.from_spec` runs a spec made elsewhere (a worker process).
+A control loop runs a skill's spec (`workbench.spec`), made from a skill parameter
+(again in `refresh`, after edits) or elsewhere (`ControlLoop.from_spec`: a worker).
 
 What raised the final event (a monitor, the solver, a script's or skill's
 exception) is kept as `RunResult.cause`, with the file:line of its parameter
@@ -75,7 +72,7 @@ from ..spec import skill_spec
 from .cause import cause_of_event, cause_of_fault, solve_failure
 from .collector import collector_frozen
 from .result import Cause, RunResult
-from .safety import Safety, refused
+from .safety import Safety, refused, set_safe_outputs
 from .trace import Trace, watches_of
 
 if TYPE_CHECKING:
@@ -318,7 +315,7 @@ class ControlLoop:
             self.cause = cause_of_event(self._last_raised, self.time)
             self.robot.command(self._zero)
             if final == ERROR:  # a failed solve or a skill's error ended the run
-                self._safe_outputs(cycle)
+                set_safe_outputs(self.robot, self.spec.robot, cycle)
             self.event = final
             self.done = True
 
@@ -375,21 +372,9 @@ class ControlLoop:
                     skill.stop(cycle)
                 except Exception as again:  # noqa: BLE001 - keep stopping the others
                     cycle.log.append(f"{self.time:.3f}: while stopping: {again}")
-        self._safe_outputs(cycle)
+        set_safe_outputs(self.robot, self.spec.robot, cycle)
         self.event = cause.event
         self.done = True
-
-    def _safe_outputs(self, cycle: Cycle) -> None:
-        """The robot descriptor's ``safe_outputs`` set (a tool's power off), after the
-        skills stopped: the run ended on a fault or was stopped. Logged in the cycle."""
-        for name, value in self.spec.robot.safe_outputs:
-            try:
-                self.robot.set_output(name, value)
-            except Exception as err:  # noqa: BLE001 - set the others still
-                cycle.log.append(f"{self.time:.3f}: safe output '{name}' not set: {err}")
-                continue
-            cycle.log.append(f"{self.time:.3f}: safe output '{name}' set to "
-                             f"{str(value).lower()}")
 
     # ------------------------------------------------------------------ control
     def refresh(self) -> None:
@@ -408,7 +393,7 @@ class ControlLoop:
             self.stopped_in = self.root.active_path()
             self.root.stop(self.cycle)
             self.robot.command(self._zero)
-            self._safe_outputs(self.cycle)
+            set_safe_outputs(self.robot, self.spec.robot, self.cycle)
             self.done = True
 
     def run(self, timeout: float = 30.0,

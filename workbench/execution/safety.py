@@ -36,7 +36,8 @@ from .result import Cause
 
 if TYPE_CHECKING:
     from ..control.stack import SolveResult
-    from ..robot import RobotDescription, RobotState
+    from ..coordination import Cycle
+    from ..robot import RobotDescription, RobotInterface, RobotState
 
 FORCE_LIMIT_EXCEEDED = "force_limit_exceeded"
 """The event a run ends with when the tared force passes ``robot.max_contact_force``."""
@@ -237,3 +238,16 @@ class Safety:
     def _robot_cause(self, root: Skill, reading: str, time: float, detail: str) -> Cause:
         return Cause("robot", ERROR, root.active_path(), time, reading, "robot",
                      self.robot.where, detail)
+
+
+def set_safe_outputs(robot: RobotInterface, description: RobotDescription, cycle: Cycle) -> None:
+    """The descriptor's ``safe_outputs`` set (a tool's power off), after the skills
+    stopped: the run ended on a fault or with ``error``, or was stopped. Each is logged
+    in the cycle; one that cannot be set does not keep the others from being set."""
+    for name, value in description.safe_outputs:
+        try:
+            robot.set_output(name, value)
+        except Exception as err:  # noqa: BLE001 - set the others still
+            cycle.log.append(f"{cycle.time:.3f}: safe output '{name}' not set: {err}")
+            continue
+        cycle.log.append(f"{cycle.time:.3f}: safe output '{name}' set to {str(value).lower()}")
