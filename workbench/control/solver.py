@@ -66,18 +66,13 @@ from dataclasses import dataclass
 import daqp
 import numpy as np
 
+from .clip import clip as _clip
+
 METHODS = ("hierarchical", "sequential")
 _EPS = 1e-6  # regularization of a sequential level's Hessian (conditioning)
 _RANK_TOL = 1e-9  # singular values below this (times the largest, at least 1) are zero
 _MARGIN = 1e-9  # sequential levels: a bound active above stays feasible below
 _SETTINGS = {"primal_tol": 1e-10}  # DAQP's default 1e-6 leaves level residuals of ~1e-7
-
-
-try:  # numpy's clip loop without np.clip's Python wrapper: max then min in one call, the
-    # same values bit for bit (NaN and signed zeros included; numpy is pinned)
-    from numpy._core.umath import clip as _clip
-except ImportError:  # pragma: no cover - another numpy: its clip (the same loop)
-    from numpy import clip as _clip
 
 
 def _finite_vector(a: np.ndarray) -> bool:

@@ -38,12 +38,12 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from numpy._core.umath import clip as _clip  # np.clip's loop without its wrapper (solver.py)
 
 from ..errors import WorkbenchError
 from ..kinematics.frames import FrameTree
 from ..robot.description import RobotDescription
 from .bound_task import BoundTask
+from .clip import clip as _clip
 from .result import SolveResult
 from .solver import PrioritySolver
 from .task import Task, update_tasks
