@@ -23,12 +23,14 @@ the IO wiring seen from the devices' side, …), and are no part of
 
 from __future__ import annotations
 
+import functools
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import mujoco
 import numpy as np
 
+from ..control.clip import clip
 from ..errors import WorkbenchError
 from ..sim.peripherals import Peripheral, Pose
 from ..sim.world import World
@@ -71,8 +73,10 @@ class MujocoRobot(RobotInterface):
         self._qpos, self._qvel = world.data.qpos, world.data.qvel
         self._sensordata, self._wsl = world.data.sensordata, world.wrench_index
         self._clipped = np.zeros(len(self.joints))  # the command, clipped (held by the world)
+        # read's copies: a slice's view copied (MjData's arrays never move), else a gather
+        self._copy_q = _copier(self._qpos, world.arm_qpos)
+        self._copy_qd = _copier(self._qvel, world.arm_dofs)
         self._gripper = world.gripper
-        self._qsl, self._dsl = world.arm_qpos, world.arm_dofs
         self.seed = int(seed)
         try:
             noise = np.broadcast_to(np.asarray(wrench_noise, dtype=float), (6,)).copy()
@@ -106,8 +110,7 @@ class MujocoRobot(RobotInterface):
     # ------------------------------------------------------------- RobotInterface
 
     def read(self) -> RobotState:
-        return RobotState(self._data.time, self._qpos[self._qsl].copy(),
-                          self._qvel[self._dsl].copy(), self._wrench.copy(),
+        return RobotState(self._data.time, self._copy_q(), self._copy_qd(), self._wrench.copy(),
                           self.world.inputs(), self._gripper.opening())
 
     def command(self, qdot: np.ndarray) -> None:
@@ -115,12 +118,12 @@ class MujocoRobot(RobotInterface):
         if qdot.shape != self._vneg.shape:
             raise WorkbenchError(f"joint velocity command must have shape ({len(self.joints)},), "
                                  f"not {qdot.shape}")
-        if not math.isfinite(np.add.reduce(qdot)):   # any NaN or ±inf
+        # any NaN or ±inf: a sum of Python floats costs a third of np.add.reduce's
+        if not math.isfinite(sum(qdot.tolist())):
             self.world.set_arm_velocity(np.zeros(len(self.joints)))
             raise WorkbenchError("joint velocity command is not finite; commanded zero")
         clipped = self._clipped
-        np.maximum(qdot, self._vneg, out=clipped)
-        np.minimum(clipped, self.velocity_limit, out=clipped)
+        clip(qdot, self._vneg, self.velocity_limit, out=clipped)  # max then min, one call
         self.world.set_arm_velocity(clipped)
 
     def set_output(self, name: str, value: bool) -> None:
@@ -207,3 +210,11 @@ class MujocoRobot(RobotInterface):
     @property
     def cycles(self) -> int:
         return self.world.cycles
+
+
+def _copier(array: np.ndarray, index: slice | np.ndarray) -> Callable[[], np.ndarray]:
+    """A call giving a copy of ``array[index]``: the view's ``copy`` for a slice (one
+    call, no view made each time), else the gather (a copy already)."""
+    if isinstance(index, slice):
+        return array[index].copy
+    return functools.partial(np.take, array, index)

@@ -14,10 +14,13 @@ weld at once.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import mujoco
 import numpy as np
 
 from ..errors import WorkbenchError
+from ..kinematics.indices import contiguous
 from ..robot.description import RobotDescription
 from .scene import finger_joints
 
@@ -56,6 +59,12 @@ class Gripper:
         """The commandable finger openings (m): (lowest, highest)."""
         fingers = finger_joints(m, robot)
         self._qadr = [int(m.jnt_qposadr[j]) for j in fingers]
+        # the fingers' positions as Python floats: a view's tolist when they are consecutive
+        # (MjData's arrays never move; each data.qpos read makes a new view), else one by one
+        index, qpos = contiguous(self._qadr), data.qpos
+        self._finger_q: Callable[[], list[float]] = (
+            qpos[index].tolist if isinstance(index, slice)
+            else lambda: [qpos.item(i) for i in self._qadr])
         self._dadr = [int(m.jnt_dofadr[j]) for j in fingers]
         self._bodies = [int(m.jnt_bodyid[j]) for j in fingers]
         self._hand = m.body(robot.tool_body).id
@@ -81,8 +90,8 @@ class Gripper:
 
     def opening(self) -> float:
         """The measured opening of each finger (m)."""
-        q = self.data.qpos
-        return float(sum(q[i] for i in self._qadr)) / len(self._qadr)
+        # Python floats: the same sum as numpy's scalars, in the same order, bit for bit
+        return float(sum(self._finger_q())) / len(self._qadr)
 
     def command(self, opening: float) -> None:
         """Command each finger's opening (m), clipped to the gripper's range.
