@@ -157,6 +157,11 @@ class World:
         # the data's sensor and control arrays fetched once (each attribute read makes a new view)
         self._sensordata: np.ndarray = self.data.sensordata
         self._ctrl: np.ndarray = self.data.ctrl
+        # the F/T reading as Python floats, per physics step: a view's tolist when the
+        # reading is consecutive (MjData's arrays never move), else the gather's
+        sensed = self._sensordata[self._wsl]
+        self._wrench_floats = (sensed.tolist if isinstance(self._wsl, slice)
+                               else lambda: self._sensordata[self._wsl].tolist())
         self.gripper = Gripper(m, self.data, info, auto_grasp)
         self._ee = m.body(info.ee_link).id
         self.frames = taught_frames(scene)
@@ -222,20 +227,24 @@ class World:
         m, d = self.model, self.data
         if self._pushes or self._pushed_bodies:
             self._apply_pushes()
-        track = self._track_peak
+        mj_step, track = mujoco.mj_step, self._track_peak
         for _ in range(self.substeps):
-            mujoco.mj_step(m, d)
+            mj_step(m, d)
             track()
         self._cycles += 1
-        now = float(d.time)
-        while self._schedule and self._schedule[0][0] <= now + 1e-9:
-            _, _, name, value = self._schedule.pop(0)
-            self._inputs[name] = value
+        schedule = self._schedule
+        if schedule:  # the clock read only when something needs it
+            now = float(d.time)
+            while schedule and schedule[0][0] <= now + 1e-9:
+                _, _, name, value = schedule.pop(0)
+                self._inputs[name] = value
         self.gripper.after_step()
-        for p in self.peripherals:
-            p.update(self, now)
-        if self._realtime:
-            self._pace(now)
+        if self.peripherals or self._realtime:
+            now = float(d.time)
+            for p in self.peripherals:
+                p.update(self, now)
+            if self._realtime:
+                self._pace(now)
 
     # ------------------------------------------------------------- the arm's servos
 
@@ -331,7 +340,7 @@ class World:
     # ------------------------------------------------------------- ground truth
 
     def _track_peak(self) -> None:
-        fx, fy, fz, tx, ty, tz = self._sensordata[self._wsl].tolist()
+        fx, fy, fz, tx, ty, tz = self._wrench_floats()
         bx, by, bz, cx, cy, cz = self._tare
         fx, fy, fz, tx, ty, tz = fx - bx, fy - by, fz - bz, tx - cx, ty - cy, tz - cz
         f2 = fx * fx + fy * fy + fz * fz
