@@ -51,6 +51,7 @@ POSITION_TOLERANCE = 1e-3
 
 _WRENCH = ("fx", "fy", "fz", "tx", "ty", "tz")
 _READINGS = (("q", "joint position"), ("qd", "joint velocity"), ("wrench", "wrench"))
+_concatenate, _subtract, _multiply = np.concatenate, np.subtract, np.multiply
 _largest = np.maximum.reduce  # the ufunc's reduce: no wrapper (a.max() costs 2x)
 # (and a.dot(a) for a sum of squares: half the cost of a @ a on a few numbers)
 _NIL = 1e-300  # the scale of what is only checked to be finite: inf stays inf (0 x inf warns)
@@ -80,22 +81,24 @@ class Safety:
         self._speed = velocity * (1.0 + VELOCITY_TOLERANCE)
         self._inverse_speed = 1.0 / self._speed
         self._slowest2 = float(np.min(self._speed)) ** 2
-        # A reading goes into one array, [q, q̇, wrench, q], and is compared with the
-        # last good one, whose wrench and second q were overwritten by the tare and the
-        # joints' mid-range: scaled, its entries are each joint's move over its jump
-        # limit, ~0 for q̇ and the torque (NaN or inf for NaN or inf), the tared force over the
-        # limit, and each joint's offset from mid-range over the part of its half range
-        # a cycle at full speed cannot leave ("far": no command within the velocity
-        # limits can take it past a position limit).
+        # A reading goes into one array, [q, q̇, wrench, q], and is compared with a
+        # reference: the last good one's q and q̇, the tare and the joints' mid-range
+        # (only its q and q̇ rewritten, in place): scaled, its entries are each joint's
+        # move over its jump limit, ~0 for q̇ and the torque (NaN or inf for NaN or inf),
+        # the tared force over the limit, and each joint's offset from mid-range over the
+        # part of its half range a cycle at full speed cannot leave ("far": no command
+        # within the velocity limits can take it past a position limit).
         force = robot.max_contact_force
         half = (upper - lower) / 2.0
         room = np.maximum(half - self._speed * dt, 1e-12)  # a narrow joint: never far
         self._scale = np.concatenate((1.0 / self._jump, np.full(n, _NIL),
                                       np.full(3, _NIL if force is None else 1.0 / force),
                                       np.full(3, _NIL), 1.0 / room))
-        self._fixed = np.concatenate((np.zeros(6), (upper + lower) / 2.0))  # tare set at start
-        self._buffers = (np.zeros(3 * n + 6), np.zeros(3 * n + 6))  # this reading's, the last
-        self._tail = 2 * n  # where the tare and the mid-range go in the last one
+        self._now = np.zeros(3 * n + 6)  # this reading
+        self._last = np.zeros(3 * n + 6)  # the last good one's q, q̇; the tare, the mid-range
+        self._last[2 * n + 6:] = (upper + lower) / 2.0  # (the tare's force set at start)
+        # views made once: the part of a good reading that is the next one's reference
+        self._now_head, self._last_head = self._now[:2 * n], self._last[:2 * n]
         self._scaled = np.zeros(3 * n + 6)
         self._checked = self._scaled[:2 * n + 6]  # moves, q̇, wrench: one sum of squares
         self._moves = self._scaled[:n]
@@ -110,10 +113,9 @@ class Safety:
     def start(self, state: RobotState, root: Skill) -> Cause | None:
         """The run's first reading: where the joints are, the force tared away; what
         is wrong with it (`reading`), if anything."""
-        self._fixed[:3] = state.wrench[:3]
-        last = self._buffers[1]
-        np.concatenate((state.q, state.qd, state.wrench, state.q), out=last)
-        last[self._tail:] = self._fixed
+        last = self._last
+        last[:self._n], last[self._n:2 * self._n] = state.q, state.qd
+        last[2 * self._n:2 * self._n + 3] = state.wrench[:3]
         with np.errstate(invalid="ignore"):  # inf - inf: compared with itself, once
             return self.reading(state, root, 0.0, 0)
 
@@ -122,19 +124,18 @@ class Safety:
         """None, or what is wrong with `state` (module doc): one sum of squares of the
         scaled array (__init__) at most 1 passes it, the joints far from their limits;
         above, each part is checked (`_parts`)."""
-        now, last = buffers = self._buffers
-        np.concatenate((state.q, state.qd, state.wrench, state.q), out=now)
-        scaled = self._scaled
-        np.subtract(now, last, out=scaled)
-        np.multiply(scaled, self._scale, out=scaled)
+        q = state.q
+        now, scaled = self._now, self._scaled
+        _concatenate((q, state.qd, state.wrench, q), out=now)
+        _subtract(now, self._last, scaled)  # the ufuncs bound once, out positional: cheaper
+        _multiply(scaled, self._scale, scaled)
         if scaled.dot(scaled) <= 1.0:  # False for NaN
             self._far = True
         else:  # a fault; or moving fast, a large force, a joint off mid-range
             fault = self._parts(state, root, time, index)
             if fault is not None:
                 return fault
-        now[self._tail:] = self._fixed  # the next reading's reference
-        self._buffers = buffers[::-1]
+        self._last_head[...] = self._now_head  # the next reading's reference: q, q̇
         return None
 
     def _parts(self, state: RobotState, root: Skill, time: float,
@@ -150,7 +151,8 @@ class Safety:
                     return fault
             force = self._force
             if force.dot(force) > 1.0:
-                return self._force_fault(state.wrench[:3] - self._fixed[:3], root, time, index)
+                tare = self._last[2 * self._n:2 * self._n + 3]
+                return self._force_fault(state.wrench[:3] - tare, root, time, index)
         offsets = self._offsets
         self._far = offsets.dot(offsets) <= 1.0  # each at most 1 (a sum)
         return None
@@ -194,7 +196,7 @@ class Safety:
                 listed = ", ".join(f"{names[i]} = {values[i]}" for i in bad)
                 return self._robot_cause(root, name, time, f"the robot's {label} reading is "
                                          f"not finite: {listed} {when(index, time)}")
-        previous, jump = self._buffers[1][:self._n], self._jump
+        previous, jump = self._last[:self._n], self._jump
         moved = np.abs(np.asarray(state.q, dtype=float) - previous)
         far = np.flatnonzero(moved > jump)
         if not far.size:
