@@ -227,10 +227,22 @@ class World:
         m, d = self.model, self.data
         if self._pushes or self._pushed_bodies:
             self._apply_pushes()
-        mj_step, track = mujoco.mj_step, self._track_peak
+        # the peaks of the tared reading after every physics step (`max_wrench`), tracked
+        # here in locals: no call and no attribute written per step (~0.15 µs each)
+        mj_step, wrench = mujoco.mj_step, self._wrench_floats
+        bx, by, bz, cx, cy, cz = self._tare
+        peak_force, peak_torque = self._max_force, self._max_torque
         for _ in range(self.substeps):
             mj_step(m, d)
-            track()
+            fx, fy, fz, tx, ty, tz = wrench()
+            fx, fy, fz, tx, ty, tz = fx - bx, fy - by, fz - bz, tx - cx, ty - cy, tz - cz
+            f2 = fx * fx + fy * fy + fz * fz
+            t2 = tx * tx + ty * ty + tz * tz
+            if f2 > peak_force * peak_force:
+                peak_force = math.sqrt(f2)
+            if t2 > peak_torque * peak_torque:
+                peak_torque = math.sqrt(t2)
+        self._max_force, self._max_torque = peak_force, peak_torque
         self._cycles += 1
         schedule = self._schedule
         if schedule:  # the clock read only when something needs it
@@ -338,17 +350,6 @@ class World:
             self._anchor = (wall, now)
 
     # ------------------------------------------------------------- ground truth
-
-    def _track_peak(self) -> None:
-        fx, fy, fz, tx, ty, tz = self._wrench_floats()
-        bx, by, bz, cx, cy, cz = self._tare
-        fx, fy, fz, tx, ty, tz = fx - bx, fy - by, fz - bz, tx - cx, ty - cy, tz - cz
-        f2 = fx * fx + fy * fy + fz * fz
-        t2 = tx * tx + ty * ty + tz * tz
-        if f2 > self._max_force * self._max_force:
-            self._max_force = math.sqrt(f2)
-        if t2 > self._max_torque * self._max_torque:
-            self._max_torque = math.sqrt(t2)
 
     def true_wrench(self) -> np.ndarray:
         """The F/T sensor's noise- and bias-free reading ``[force; torque]`` (a copy)."""
