@@ -27,12 +27,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from ..caller import caller_place
 from ..errors import WorkbenchError
+
+_NEVER = float("inf")  # no window: no length drops
 
 WINDOW = 10_000
 """The cycles a trace keeps by default (module doc): about 3 kB each with the solve."""
@@ -104,10 +106,14 @@ class Trace:
     """The last cycles kept (None: all); a whole number, 1 or more."""
     dropped: int = 0
     """Cycles dropped from the front: row ``i`` is cycle ``dropped + i`` of the run."""
+    _full: ClassVar[float] = _NEVER  # the length at which append drops (set with window)
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name == "window":  # refused where it is set, not cycles later in append
             value = checked_window(value)
+            # the length at which append drops, worked out here, not in every append
+            object.__setattr__(self, "_full", _NEVER if value is None
+                               else value + max(value // 10, 1))
         object.__setattr__(self, name, value)
 
     def append(self, time: float, path: str, q: np.ndarray, qdot: np.ndarray,
@@ -124,9 +130,8 @@ class Trace:
         self.errors.append(errors)
         self.solves.append(solve)
         self.measured.append(measured if measured is not None else {})
-        window = self.window
-        if window is not None and len(self.time) >= window + max(window // 10, 1):
-            self._drop(len(self.time) - window)
+        if len(self.time) >= self._full:  # window + a tenth of it (module doc); inf: none
+            self._drop(len(self.time) - (self.window or 0))
 
     def _drop(self, n: int) -> None:
         """Leave out the oldest `n` cycles (their rows of every per-cycle list)."""
