@@ -376,3 +376,18 @@ def test_headless_run_is_faster_than_real_time():
     # fails if a command or cycle waited as much as 2 ms (a 4 ms sleep gives 1x)
     assert wall < 0.5 * robot.sim_time, (
         f"10 s simulated took {wall:.2f} s wall ({robot.sim_time / wall:.1f}x real time)")
+
+
+@pytest.mark.parametrize("index", [slice(2, 5), np.array([1, 4, 7])])
+def test_a_reading_is_a_copy_of_the_plants_joints_contiguous_or_not(index) -> None:
+    # the shipped robots' joints are contiguous in MjData (the slice's view copied); a
+    # model whose arm joints are not gets the same values by a gather
+    from workbench.robot.mujoco_driver import _copier
+
+    plant = np.arange(10.0)
+    copy = _copier(plant, index)
+    first = copy()
+    assert first.tolist() == plant[index].tolist()
+    plant[:] = -1.0  # the plant moves on: the reading taken stays, the next one follows
+    assert first.tolist() == np.arange(10.0)[index].tolist()
+    assert copy().tolist() == [-1.0] * 3
