@@ -178,3 +178,16 @@ def test_force_control_reaches_the_contact_force_against_a_spring(library, tree,
     assert forces.min() > desired * 1.05  # no overshoot beyond 5 %
     tail = forces[-100:]
     assert tail.max() - tail.min() < 0.01 * abs(desired)  # settled, no oscillation
+
+
+@pytest.mark.parametrize("v", [0.0, -0.0, 1e-300, -1e-300, 0.5, -0.5])
+@pytest.mark.parametrize("lo", [0.0, -0.0, -1.0])
+@pytest.mark.parametrize("hi", [0.0, -0.0, 1.0])
+def test_one_joints_qdot_is_clipped_max_then_min_signed_zeros_included(v, lo, hi):
+    # numpy's clip loop in place on one element picks other signed zeros than max then
+    # min: the solver clips the QP's answer as it always did
+    rows = ([np.array([[1.0]])], [np.array([v])], np.array([lo]), np.array([hi]))
+    qp, _ = PrioritySolver(1, "hierarchical", 1e-6)._hierarchical(*rows, (1,))
+    x, ok, _, _ = PrioritySolver(1, "hierarchical", 1e-6).solve(*rows, report=False)
+    assert ok
+    assert x.tobytes() == np.minimum(np.maximum(qp, lo), hi).tobytes()

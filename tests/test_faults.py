@@ -449,6 +449,9 @@ def test_stopping_a_run_sets_the_safe_outputs(session: Session) -> None:
     assert robot.outputs()["screwdriver_on"] is True
     session.stop()
     assert robot.outputs()["screwdriver_on"] is False
+    loop: Any = session.runner
+    assert f"{loop.time:.3f}: safe output 'screwdriver_on' set to false" in loop.cycle.log
+    assert f"stopped after {loop.time:.3f} s" in (loop.result().message or "")
 
 
 def test_a_safe_output_that_is_not_a_bool_is_refused_at_its_line(tmp_path: Path) -> None:

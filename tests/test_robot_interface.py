@@ -103,6 +103,10 @@ def test_command_is_clipped_and_checked():
     assert not robot.data.ctrl[robot.world.arm_actuators].any()     # a bad command leaves zero
     with pytest.raises(WorkbenchError, match="not finite"):
         robot.command(np.array([np.inf] + [0.0] * 6))
+    # finite values whose sum overflows are finite: clipped, not refused
+    robot.command(np.array([1e308, 1e308, -1e308, -1e308, 0.0, 0.0, 1e308]))
+    sent = robot.data.ctrl[robot.world.arm_actuators]
+    assert sent.tolist() == (np.array([1, 1, -1, -1, 0, 0, 1]) * robot.velocity_limit).tolist()
     with pytest.raises(WorkbenchError, match="wrench_bias"):
         MujocoRobot(wrench_bias=[1.0, 2.0])
 

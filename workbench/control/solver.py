@@ -172,7 +172,8 @@ class PrioritySolver:
         self.last_status = status
         if status < 0 or not _finite_vector(x):
             return np.zeros(self.n), False, status if status < 0 else -100, []
-        _clip(x, lower, upper, out=x)
+        np.maximum(x, lower, out=x)  # not the clip loop in place: on one joint its signed
+        np.minimum(x, upper, out=x)  # zeros differ
         reports = self.level_reports(jacobians, velocities, x, names, lowers) if report else []
         return x, True, status, reports
 

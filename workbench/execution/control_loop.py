@@ -315,7 +315,7 @@ class ControlLoop:
             self.cause = cause_of_event(self._last_raised, self.time)
             self.robot.command(self._zero)
             if final == ERROR:  # a failed solve or a skill's error ended the run
-                set_safe_outputs(self.robot, self.spec.robot, cycle)
+                set_safe_outputs(self.robot, self.spec.robot, cycle, self.time)
             self.event = final
             self.done = True
 
@@ -372,7 +372,7 @@ class ControlLoop:
                     skill.stop(cycle)
                 except Exception as again:  # noqa: BLE001 - keep stopping the others
                     cycle.log.append(f"{self.time:.3f}: while stopping: {again}")
-        set_safe_outputs(self.robot, self.spec.robot, cycle)
+        set_safe_outputs(self.robot, self.spec.robot, cycle, self.time)
         self.event = cause.event
         self.done = True
 
@@ -393,7 +393,7 @@ class ControlLoop:
             self.stopped_in = self.root.active_path()
             self.root.stop(self.cycle)
             self.robot.command(self._zero)
-            set_safe_outputs(self.robot, self.spec.robot, self.cycle)
+            set_safe_outputs(self.robot, self.spec.robot, self.cycle, self.time)
             self.done = True
 
     def run(self, timeout: float = 30.0,

@@ -242,14 +242,15 @@ class Safety:
                      self.robot.where, detail)
 
 
-def set_safe_outputs(robot: RobotInterface, description: RobotDescription, cycle: Cycle) -> None:
+def set_safe_outputs(robot: RobotInterface, description: RobotDescription, cycle: Cycle,
+                     time: float) -> None:
     """The descriptor's ``safe_outputs`` set (a tool's power off), after the skills
-    stopped: the run ended on a fault or with ``error``, or was stopped. Each is logged
-    in the cycle; one that cannot be set does not keep the others from being set."""
+    stopped: the run ended on a fault or with ``error``, or was stopped, at `time`. Each
+    is logged in the cycle; one that cannot be set does not keep the others from being set."""
     for name, value in description.safe_outputs:
         try:
             robot.set_output(name, value)
         except Exception as err:  # noqa: BLE001 - set the others still
-            cycle.log.append(f"{cycle.time:.3f}: safe output '{name}' not set: {err}")
+            cycle.log.append(f"{time:.3f}: safe output '{name}' not set: {err}")
             continue
-        cycle.log.append(f"{cycle.time:.3f}: safe output '{name}' set to {str(value).lower()}")
+        cycle.log.append(f"{time:.3f}: safe output '{name}' set to {str(value).lower()}")

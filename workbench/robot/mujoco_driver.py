@@ -118,8 +118,9 @@ class MujocoRobot(RobotInterface):
         if qdot.shape != self._vneg.shape:
             raise WorkbenchError(f"joint velocity command must have shape ({len(self.joints)},), "
                                  f"not {qdot.shape}")
-        # any NaN or ±inf: a sum of Python floats costs a third of np.add.reduce's
-        if not math.isfinite(sum(qdot.tolist())):
+        # any NaN or ±inf: a sum of Python floats costs a third of np.add.reduce's (a
+        # sum that overflows from finite values is settled by the exact test)
+        if not (math.isfinite(sum(qdot.tolist())) or bool(np.isfinite(qdot).all())):
             self.world.set_arm_velocity(np.zeros(len(self.joints)))
             raise WorkbenchError("joint velocity command is not finite; commanded zero")
         clipped = self._clipped
