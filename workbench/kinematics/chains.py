@@ -155,16 +155,6 @@ class CartesianChain(PoseChain):
         values[:3] = p
         jacobian[:3] = twist_jacobian
 
-    def evaluate_world(self, rotation: np.ndarray, translation: np.ndarray,
-                       base_t: np.ndarray, world_jacobian: np.ndarray, values: np.ndarray,
-                       jacobian: np.ndarray) -> None:
-        # PoseChain's with `_position_world` inline (the loop's every cycle)
-        rpy = rpy_of(rotation)
-        values[3:] = rpy
-        rpy_rate_map(rpy).dot(base_t.dot(world_jacobian[3:]), out=jacobian[3:])
-        values[:3] = translation
-        base_t.dot(world_jacobian[:3], out=jacobian[:3])
-
     def _position_world(self, p: np.ndarray, base_t: np.ndarray,
                         world_jacobian: np.ndarray, values: np.ndarray,
                         jacobian: np.ndarray) -> None:

@@ -250,7 +250,7 @@ class FrameTree:
         rotation, translation = np.array(pose.rotation), np.array(pose.translation)
         if up.fixed:  # never moves: keep the world pose
             anchor = None
-            rotation, translation = _compose(*self._world(up), rotation, translation)
+            rotation, translation = _compose(*self.world_of(up), rotation, translation)
         elif up.anchor is None:  # a moving model frame
             anchor = up
         else:  # a temporary frame on a moving one: hang from its model frame
@@ -317,7 +317,7 @@ class FrameTree:
         views into the model data, valid until the next `update`.
         """
         frame = self._frame(name)
-        return self._world(frame)
+        return self.world_of(frame)
 
     @staticmethod
     def world_of(frame: Frame) -> tuple[np.ndarray, np.ndarray]:
@@ -328,12 +328,10 @@ class FrameTree:
         return _compose(anchor.rotation, anchor.translation, frame.rotation,
                         frame.translation)
 
-    _world = world_of
-
     def jacobian(self, name: str) -> np.ndarray:
         """World-aligned frame Jacobian ``[v; omega]`` (6 x n_joints) of a frame."""
         frame = self._frame(name)
-        return np.array(self._jacobian(frame, self._world(frame)[1]))
+        return np.array(self._jacobian(frame, self.world_of(frame)[1]))
 
     def _jacobian(self, frame: Frame, origin: np.ndarray) -> np.ndarray:
         if frame.fixed:
@@ -400,8 +398,8 @@ class FrameTree:
         """
         # `world_of` of each, inline (a model frame: its own arrays)
         rb, pb = ((base.rotation, base.translation) if base.anchor is None
-                  else self._world(base))
-        rt, pt = (tip.rotation, tip.translation) if tip.anchor is None else self._world(tip)
+                  else self.world_of(base))
+        rt, pt = (tip.rotation, tip.translation) if tip.anchor is None else self.world_of(tip)
         offset = pt - pb
         if base.fixed:
             world = self._jacobian(tip, pt)

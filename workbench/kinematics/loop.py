@@ -258,48 +258,33 @@ class KinematicLoop:
             fill()
             chain.evaluate_fixed(base_t, base_origin, tip_rotation, tip_origin, linear,
                                  angular, values, jacobian)
-            values.setflags(write=False)  # `_keep`, inline (attached: a token)
-            jacobian.setflags(write=False)
-            # LoopState(...) without its Python-level __new__ (0.1 us)
-            state = memo[self._token] = _new_state(  # type: ignore[index]
-                LoopState, (values, self.coordinates, jacobian))
-            return state
-        single = self._single
-        if single is not None:  # one pose chain: no slicing, no dispatch
+        elif (single := self._single) is not None:  # one pose chain: no slicing, no dispatch
             chain, base, tip, n, shape = single
             values = np.empty(n)
             jacobian = np.empty(shape)
             base_t, world, rotation, translation = tree.relative_world_jacobian_and_pose(
                 base, tip)
             chain.evaluate_world(rotation, translation, base_t, world, values, jacobian)
-            values.setflags(write=False)  # `_keep`, inline (attached: a token)
-            jacobian.setflags(write=False)
-            # LoopState(...) without its Python-level __new__ (0.1 us)
-            state = memo[self._token] = _new_state(  # type: ignore[index]
-                LoopState, (values, self.coordinates, jacobian))
-            return state
-        n = len(self.coordinates)
-        values = np.empty(n)
-        jacobian = np.empty((n, tree.n_joints))
-        for chain, rows, frames in self._parts:
-            if isinstance(chain, PoseChain):
-                base, tip = frames  # type: ignore[misc]
-                base_t, world, rotation, translation = tree.relative_world_jacobian_and_pose(
-                    base, tip)
-                chain.evaluate_world(rotation, translation, base_t, world, values[rows],
-                                     jacobian[rows])
-            else:
-                selected = frames
-                values[rows] = tree.data.qpos[tree.qpos_index][selected]  # type: ignore[index]
-                jacobian[rows] = 0.0
-                jacobian[rows, selected] = np.eye(len(selected))  # type: ignore[arg-type]
-        return self._keep(memo, values, jacobian)
-
-    def _keep(self, memo: dict[int, object], values: np.ndarray,
-              jacobian: np.ndarray) -> LoopState:
+        else:
+            n = len(self.coordinates)
+            values = np.empty(n)
+            jacobian = np.empty((n, tree.n_joints))
+            for chain, rows, frames in self._parts:
+                if isinstance(chain, PoseChain):
+                    base, tip = frames  # type: ignore[misc]
+                    base_t, world, rotation, translation = (
+                        tree.relative_world_jacobian_and_pose(base, tip))
+                    chain.evaluate_world(rotation, translation, base_t, world, values[rows],
+                                         jacobian[rows])
+                else:
+                    selected = frames
+                    values[rows] = tree.data.qpos[tree.qpos_index][selected]  # type: ignore[index]
+                    jacobian[rows] = 0.0
+                    jacobian[rows, selected] = np.eye(len(selected))  # type: ignore[arg-type]
         values.setflags(write=False)  # shared: nobody changes them (flags.writeable = False
         jacobian.setflags(write=False)  # costs twice as much)
-        state = LoopState(values, self.coordinates, jacobian)
+        # LoopState(...) without its Python-level __new__ (0.1 us)
+        state: LoopState = _new_state(LoopState, (values, self.coordinates, jacobian))
         if self._token is not None:
             memo[self._token] = state
         return state
