@@ -191,22 +191,10 @@ class PrioritySolver:
         if rows != self.rows:
             self.rows = rows
         self.stacked_lower = None
-        # `_hierarchical`'s steps for equality rows and (lower, upper) in one array
-        flat, A, bl, bu, simple, ends, vl, v = self._work
-        J = jacobians[0]
-        if len(jacobians) == 1 and J.shape == A.shape:
-            np.copyto(A, J)
-        else:  # (a row count or width that does not fit raises)
-            np.concatenate(jacobians, out=A)
+        # `_hierarchical`'s steps for equality rows, (lower, upper) copied in at once
+        _flat, A, bl, bu, simple, _ends, _vl, v = self._work
         np.copyto(simple, bounds)
-        velocity = velocities[0]
-        if len(velocities) == 1 and velocity.shape == v.shape:
-            np.copyto(ends, velocity)
-        else:
-            np.concatenate(velocities, out=v)
-            np.copyto(vl, v)
-        if not (math.isfinite(np.add.reduce(flat)) or (np.isfinite(A).all()
-                                                       and np.isfinite(v).all())):
+        if not self._fill_rows(jacobians, velocities, None):
             self.stacked = None
             self.last_status = -100
             return -100
@@ -223,14 +211,29 @@ class PrioritySolver:
                       lowers: Sequence[np.ndarray] | None = None
                       ) -> tuple[np.ndarray, int]:
         self._prepare(rows)
-        flat, A, bl, bu, simple, ends, vl, v = self._work
+        _flat, A, bl, bu, _simple, _ends, vl, v = self._work
+        np.copyto(bl[:self.n], lower)
+        np.copyto(bu[:self.n], upper)
+        if not self._fill_rows(jacobians, velocities, lowers):
+            return np.zeros(self.n), -100
+        # arrays of this solve alone (the buffer is filled again next cycle)
+        self.stacked = (A.copy(), v.copy())
+        if lowers is not None:
+            if np.isnan(bl).any():  # an infinite end is DAQP's infinity, not an error
+                return np.zeros(self.n), -100
+            self.stacked_lower = vl.copy()
+        return self._daqp(A, bu, bl)
+
+    def _fill_rows(self, jacobians: Sequence[np.ndarray], velocities: Sequence[np.ndarray],
+                   lowers: Sequence[np.ndarray] | None) -> bool:
+        """The levels' rows into the work buffer (A, and both ends of each row; the
+        bounds are the caller's, copied in first); whether all of DAQP's data is finite."""
+        flat, A, _bl, _bu, _simple, ends, vl, v = self._work
         J = jacobians[0]
         if len(jacobians) == 1 and J.shape == A.shape:
             np.copyto(A, J)
         else:  # (a row count or width that does not fit raises, as before)
             np.concatenate(jacobians, out=A)
-        np.copyto(bl[:self.n], lower)
-        np.copyto(bu[:self.n], upper)
         velocity = velocities[0]
         if lowers is None and len(velocities) == 1 and velocity.shape == v.shape:
             np.copyto(ends, velocity)  # both ends of the equality rows at once
@@ -242,16 +245,8 @@ class PrioritySolver:
                 np.concatenate(lowers, out=vl)
         # the sum of all of DAQP's data is finite unless an entry is not (or it overflows,
         # or an interval's end is infinite: the exact checks of A and v then settle it)
-        if not (math.isfinite(np.add.reduce(flat)) or (np.isfinite(A).all()
-                                                       and np.isfinite(v).all())):
-            return np.zeros(self.n), -100
-        # arrays of this solve alone (the buffer is filled again next cycle)
-        self.stacked = (A.copy(), v.copy())
-        if lowers is not None:
-            if np.isnan(bl).any():  # an infinite end is DAQP's infinity, not an error
-                return np.zeros(self.n), -100
-            self.stacked_lower = vl.copy()
-        return self._daqp(A, bu, bl)
+        return math.isfinite(np.add.reduce(flat)) or bool(np.isfinite(A).all()
+                                                          and np.isfinite(v).all())
 
     def _daqp(self, A: np.ndarray, bu: np.ndarray, bl: np.ndarray) -> tuple[np.ndarray, int]:
         """DAQP's hierarchical solve of the workspace's data: (x, exit flag)."""
