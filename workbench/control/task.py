@@ -184,10 +184,8 @@ class Task(mink.Task):
         """desired - actual (or force error) at the last update, as an array."""
         # per cycle: views of error and velocity made once (consecutive rows: a slice)
         self._wrapped: np.ndarray | None = None  # the angle errors, wrapped in place
-        self._three = False  # three of them (rpy): `update` unrolls the wrap
         if isinstance(self._angles, slice):
             self._wrapped = self.error[self._angles]
-            self._three = self._angles.stop - self._angles.start == 3
         self._force: tuple[np.ndarray, np.ndarray, slice] | None = None  # consecutive
         rows, components = contiguous(self._force_rows), contiguous(self._force_components)
         if force_rows and isinstance(rows, slice) and isinstance(components, slice):
@@ -244,12 +242,7 @@ class Task(mink.Task):
         if wrapped is not None:  # wrap(), in place, in Python floats (half the cost of
             # three ufuncs on a few values): the same IEEE operations, and float % is
             # np.remainder (fmod, then the divisor's sign), bit for bit
-            if self._three:
-                a, b, c = wrapped.tolist()
-                wrapped[:] = ((a + _PI) % _TWO_PI - _PI, (b + _PI) % _TWO_PI - _PI,
-                              (c + _PI) % _TWO_PI - _PI)
-            else:
-                wrapped[:] = [(a + _PI) % _TWO_PI - _PI for a in wrapped.tolist()]
+            wrapped[:] = [(a + _PI) % _TWO_PI - _PI for a in wrapped.tolist()]
         elif self._angles.size:
             error[self._angles] = wrap(error[self._angles])
         if self._forced:
